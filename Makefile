@@ -1,0 +1,49 @@
+# Two commands a reader needs: `make book` and `make test`. Each sets up what it needs.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+JB_FLAGS := -W -n --keep-going
+
+.PHONY: book test lint browser-deps bench lock clean
+
+$(STAMP): requirements/lock.txt pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check "$$(grep '^pip==' requirements/lock.txt)"
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements/lock.txt
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
+	touch $(STAMP)
+
+## Build the HTML book into _build/html (notebooks executed; warnings are errors).
+book: $(STAMP)
+	$(BIN)/jupyter-book build . $(JB_FLAGS)
+	@echo "Book: $(CURDIR)/_build/html/index.html"
+
+## Headless Chromium for the offline browser test (Debian package).
+browser-deps:
+	@command -v chromium >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+## Every test: lint, unit and property tests, doctests, nbval on the chapters, cross-checks,
+## and the offline browser test of the freshly built book.
+test: $(STAMP) browser-deps lint book
+	ROBOTICS_I_REQUIRE_BROWSER=1 $(BIN)/python -m pytest -q
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/run.py
+
+## Re-resolve the pinned environment (needs the registry).
+lock:
+	rm -rf /tmp/robotics_i-lock && $(PYTHON) -m venv /tmp/robotics_i-lock
+	/tmp/robotics_i-lock/bin/pip install --quiet --upgrade pip
+	/tmp/robotics_i-lock/bin/pip install --quiet -e ".[book,test,crosscheck]"
+	{ sed -n '1,2p' requirements/lock.txt; /tmp/robotics_i-lock/bin/pip freeze --all | grep -v -i 'robotics.i'; } > requirements/lock.tmp
+	mv requirements/lock.tmp requirements/lock.txt
+
+clean:
+	rm -rf _build .venv .pytest_cache .hypothesis

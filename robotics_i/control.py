@@ -1,0 +1,399 @@
+"""Kinematic (velocity-input) control of an arm along a Cartesian trajectory.
+
+With the joint velocity as input, the law
+
+    qdot = J(q)^-1 (p_d_dot + K (p_d - f(q))),   K = diag(k_x, k_y, k_z) > 0
+
+makes the Cartesian error ``e = p_d - p`` obey ``e_dot = -K e`` exactly,
+so ``e_i(t) = e_i(0) exp(-k_i t)``: decoupled, exponentially convergent.
+Implemented at a sample time ``Tc`` with the command held in between
+(forward Euler), the error obeys ``e[k+1] = (I - Tc K) e[k]`` to first order,
+stable for ``0 < k_i < 2 / Tc``.
+
+The symbolic pieces (the error ODE and its solution, the smallest gain that
+meets a deadline, the discrete-time bound) are derived by sympy in
+:func:`error_dynamics_expressions`; the python-control models of the error
+dynamics come from :func:`error_system`.  python-control is imported only
+when that function is called (it takes about 2 s to import).
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import sympy as sp
+from numpy.typing import ArrayLike, NDArray
+from scipy import integrate
+
+from . import _validate as v
+from ._lambdify import vectorize
+from .kinematics import Arm
+from .timing import TrapezoidalProfile
+
+__all__ = [
+    "CartesianTrajectory",
+    "ClosedLoopRun",
+    "error_dynamics_expressions",
+    "error_system",
+    "kinematic_control_law",
+    "linear_trajectory",
+    "minimal_gains",
+    "simulate",
+    "simulate_discrete",
+]
+
+
+@functools.cache
+def error_dynamics_expressions() -> dict[str, sp.Expr]:
+    """Symbolic error dynamics of one Cartesian axis and what follows from it.
+
+    Returns
+    -------
+    dict
+        ``t, k, e0, f, t_d, T_c`` (symbols), ``ode`` (``e' = -k e``), ``e``
+        (its solution from ``e(0) = e0``), ``k_min`` (the gain for which
+        ``|e(t_d)| = f |e0|``), ``discrete_pole`` (``1 - T_c k``) and
+        ``stable_k`` (the set of gains with a stable discrete pole).
+
+    Examples
+    --------
+    >>> ed = error_dynamics_expressions()
+    >>> ed["e"], ed["k_min"]
+    (e_0*exp(-k*t), -log(f)/t_d)
+    """
+    t = sp.Symbol("t", nonnegative=True)
+    k, td, Tc = sp.symbols("k t_d T_c", positive=True)
+    f = sp.Symbol("f", positive=True)
+    e0 = sp.Symbol("e_0", real=True)
+    e = sp.Function("e")
+    ode = sp.Eq(e(t).diff(t), -k * e(t))
+    sol = sp.dsolve(ode, e(t), ics={e(0): e0}).rhs
+    k_min = sp.solve(sp.Eq(sol.subs(t, td), f * e0), k)[0]
+    pole = 1 - Tc * k
+    stable = sp.solve_univariate_inequality(sp.Abs(pole) < 1, k, relational=False)
+    return {
+        "t": t, "k": k, "e0": e0, "f": f, "t_d": td, "T_c": Tc,
+        "ode": ode, "e": sol, "k_min": k_min, "discrete_pole": pole, "stable_k": stable,
+    }  # fmt: skip
+
+
+@functools.cache
+def _k_min_fn():  # type: ignore[no-untyped-def]
+    ed = error_dynamics_expressions()
+    return vectorize(ed["k_min"], (ed["f"], ed["t_d"]))
+
+
+def minimal_gains(
+    e0: ArrayLike, fraction: float, deadline: float, *, zero_tol: float = 1e-12
+) -> tuple[float | None, ...]:
+    """Smallest gains with ``|e_i(t)| <= fraction |e_i(0)|`` for all ``t >= deadline``.
+
+    Each axis decays as ``e_i(0) exp(-k_i t)``, monotonically, so the bound
+    holds from the deadline on iff ``k_i >= -ln(fraction) / deadline``.  Meeting
+    it on every axis meets the norm requirement
+    ``|e(t)| <= fraction |e(0)|``; with one nonzero axis (as in the exam) or
+    equal gains it is also necessary.  An axis whose initial error is zero
+    stays at zero for any positive gain: its entry is None (an error below
+    ``zero_tol`` metres counts as zero, so rounding in ``f(q0)`` does not
+    make an axis constrained).
+
+    Parameters
+    ----------
+    e0 : array_like, shape (m,)
+        Initial Cartesian error (m).
+    fraction : float
+        In (0, 1).
+    deadline : float
+        Time (s) from which the bound must hold, > 0.
+    zero_tol : float
+        Errors with ``|e_i(0)| <= zero_tol`` (m) count as zero, >= 0.
+
+    Returns
+    -------
+    tuple of float or None
+
+    Examples
+    --------
+    >>> [None if k is None else round(k, 4) for k in minimal_gains([0, 0.366, 0], 0.05, 1.1430)]
+    [None, 2.6209, None]
+    """
+    e = np.atleast_1d(v.samples(e0, "e0"))
+    if e.ndim != 1:
+        raise v.InvalidParameterError("e0", f"must be a vector, got shape {e.shape}")
+    f = v.in_open_interval(fraction, "fraction", 0.0, 1.0)
+    td = v.positive(deadline, "deadline")
+    tol = v.nonnegative(zero_tol, "zero_tol")
+    k = float(_k_min_fn()(f, td))
+    return tuple(None if abs(ei) <= tol else k for ei in e)
+
+
+def error_system(K: ArrayLike, Tc: float | None = None):  # type: ignore[no-untyped-def]
+    """The error dynamics as a python-control state-space model (state = output = ``e``).
+
+    Continuous time ``e_dot = -K e`` when ``Tc`` is None; otherwise the
+    sampled implementation ``e[k+1] = (I - Tc K) e[k]`` with ``dt = Tc``.
+
+    Parameters
+    ----------
+    K : array_like, shape (m,) or (m, m)
+        Gains (diagonal entries or the matrix).
+    Tc : float, optional
+        Sample time (s), > 0.
+
+    Returns
+    -------
+    control.StateSpace
+
+    Examples
+    --------
+    >>> sys = error_system([1.0, 2.0, 3.0])
+    >>> sorted(np.real(sys.poles()).round(6).tolist())
+    [-3.0, -2.0, -1.0]
+    """
+    import control as ct
+
+    Km = _gain_matrix(K)
+    m = Km.shape[0]
+    B = np.zeros((m, 1))
+    D = np.zeros((m, 1))
+    if Tc is None:
+        return ct.ss(-Km, B, np.eye(m), D)
+    T = v.positive(Tc, "Tc")
+    return ct.ss(np.eye(m) - T * Km, B, np.eye(m), D, dt=T)
+
+
+def _gain_matrix(K: ArrayLike) -> NDArray[np.float64]:
+    Ka = np.asarray(K, dtype=float)
+    if Ka.ndim == 1:
+        Ka = np.diag(Ka)
+    if Ka.ndim != 2 or Ka.shape[0] != Ka.shape[1] or not np.all(np.isfinite(Ka)):
+        raise v.InvalidParameterError("K", f"must be a vector of gains or a square matrix, got {np.shape(K)}")
+    if np.any(np.linalg.eigvalsh(0.5 * (Ka + Ka.T)) <= 0):
+        raise v.InvalidParameterError("K", "must be positive definite (every gain > 0)")
+    return Ka
+
+
+@dataclass(frozen=True)
+class CartesianTrajectory:
+    """``p_d(t) = A + (B - A) / L s(t)`` with a rest-to-rest trapezoidal ``s(t)``.
+
+    Attributes
+    ----------
+    A, B : ndarray
+        Start and goal (m).
+    profile : TrapezoidalProfile
+    """
+
+    A: NDArray[np.float64]
+    B: NDArray[np.float64]
+    profile: TrapezoidalProfile
+
+    @property
+    def direction(self) -> NDArray[np.float64]:
+        """Unit vector ``(B - A) / L``."""
+        return (self.B - self.A) / self.profile.L
+
+    def p_d(self, t: ArrayLike) -> NDArray[np.float64]:
+        """Desired position, shape ``(..., 3)``."""
+        return self.A + np.multiply.outer(self.profile.s(t), self.direction)
+
+    def pd_dot(self, t: ArrayLike) -> NDArray[np.float64]:
+        """Desired velocity, shape ``(..., 3)``."""
+        return np.multiply.outer(self.profile.sdot(t), self.direction)
+
+
+def linear_trajectory(A: ArrayLike, B: ArrayLike, v_max: float, a_max: float) -> CartesianTrajectory:
+    """Straight rest-to-rest motion ``A -> B`` with a trapezoidal speed law.
+
+    Examples
+    --------
+    >>> traj = linear_trajectory([0, -2, 0.5], [1, 0, 0.5], 0.5, 5.0)
+    >>> round(traj.profile.T, 4), traj.p_d(traj.profile.T).round(12).tolist()
+    (4.5721, [1.0, 0.0, 0.5])
+    """
+    Aa, Ba = v.vector(A, "A", 3), v.vector(B, "B", 3)
+    L = float(np.linalg.norm(Ba - Aa))
+    if L == 0:
+        raise v.InvalidParameterError("B", "must differ from A")
+    return CartesianTrajectory(Aa, Ba, TrapezoidalProfile(L, v_max, a_max))
+
+
+def kinematic_control_law(
+    arm: Arm, traj: CartesianTrajectory, K: ArrayLike
+) -> Callable[[float, NDArray[np.float64]], NDArray[np.float64]]:
+    """The joint-velocity command ``qdot(t, q) = J(q)^-1 (p_d_dot + K (p_d - f(q)))``.
+
+    Raises :class:`~robotics_i.kinematics.SingularConfigurationError` when
+    evaluated at a singular ``q``.
+
+    Examples
+    --------
+    >>> from robotics_i.kinematics import anthropomorphic_arm
+    >>> arm = anthropomorphic_arm(1.5, 1.0)
+    >>> law = kinematic_control_law(arm, linear_trajectory([0, -2, .5], [1, 0, .5], .5, 5.), [1, 1, 1])
+    >>> (law(0.0, np.array([-np.pi / 2, 0.0, np.pi / 6])).round(4) + 0.0).tolist()
+    [0.0, -0.4226, 1.1547]
+    """
+    Km = _gain_matrix(K)
+
+    def qdot(t: float, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        e = traj.p_d(t) - arm.p(q)
+        return arm.solve_J(q, traj.pd_dot(t) + Km @ e)
+
+    return qdot
+
+
+@dataclass(frozen=True)
+class ClosedLoopRun:
+    """A closed-loop motion, sampled.
+
+    Attributes
+    ----------
+    t : ndarray, shape (N,)
+    q, qdot : ndarray, shape (N, n)
+        Joint positions (rad) and commanded velocities (rad/s).
+    p, p_d, e : ndarray, shape (N, 3)
+        Actual and desired positions and the error ``p_d - p`` (m).
+    det_J : ndarray, shape (N,)
+    dist_z0 : ndarray, shape (N,)
+        Distance of the end effector from the axis of joint 1 (m).
+    reach : ndarray, shape (N,)
+        Distance from the shoulder ``(0, 0, d1)`` (m); the reach boundaries
+        (where ``sin q3 = 0``) are ``|a2 - a3|`` and ``a2 + a3``.
+    """
+
+    t: NDArray[np.float64]
+    q: NDArray[np.float64]
+    qdot: NDArray[np.float64]
+    p: NDArray[np.float64]
+    p_d: NDArray[np.float64]
+    e: NDArray[np.float64]
+    det_J: NDArray[np.float64]
+    dist_z0: NDArray[np.float64]
+    reach: NDArray[np.float64]
+
+
+def _run(
+    arm: Arm,
+    law: Callable[[float, NDArray[np.float64]], NDArray[np.float64]],
+    traj: CartesianTrajectory,
+    t: NDArray[np.float64],
+    q: NDArray[np.float64],
+    qdot: NDArray[np.float64] | None = None,
+) -> ClosedLoopRun:
+    if qdot is None:
+        qdot = np.array([law(ti, qi) for ti, qi in zip(t, q, strict=True)])
+    p = arm.p(q)
+    pd = traj.p_d(t)
+    shoulder = np.array([0.0, 0.0, arm.values[2] if len(arm.values) > 2 else 0.0])
+    return ClosedLoopRun(
+        t, q, qdot, p, pd, pd - p, arm.det_J(q), np.hypot(p[:, 0], p[:, 1]),
+        np.linalg.norm(p - shoulder, axis=1),
+    )  # fmt: skip
+
+
+def simulate(
+    arm: Arm,
+    traj: CartesianTrajectory,
+    K: ArrayLike,
+    q0: ArrayLike,
+    *,
+    t_end: float | None = None,
+    n_samples: int = 1001,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+) -> ClosedLoopRun:
+    """Continuous-time closed loop of the nonlinear arm (``scipy.integrate.solve_ivp``, DOP853).
+
+    Parameters
+    ----------
+    arm : Arm
+    traj : CartesianTrajectory
+    K : array_like
+        Gains, shape (3,) or (3, 3), positive definite.
+    q0 : array_like, shape (3,)
+        Initial configuration (rad).
+    t_end : float, optional
+        End time (s); the nominal motion time by default.
+    n_samples : int
+        Number of equally spaced output samples.
+    rtol, atol : float
+        Integrator tolerances.
+
+    Returns
+    -------
+    ClosedLoopRun
+
+    Examples
+    --------
+    >>> from robotics_i.kinematics import anthropomorphic_arm
+    >>> arm = anthropomorphic_arm(1.5, 1.0)
+    >>> traj = linear_trajectory([0, -2, .5], [1, 0, .5], .5, 5.)
+    >>> run = simulate(arm, traj, [2.0, 2.0, 2.0], [-np.pi / 2, 0, np.pi / 6], n_samples=3)
+    >>> bool(abs(run.e[-1, 1] - run.e[0, 1] * np.exp(-2.0 * run.t[-1])) < 1e-8)
+    True
+    """
+    Km = _gain_matrix(K)
+    q_init = v.vector(q0, "q0", arm.model.n)
+    T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")
+    n = v.positive_int(n_samples, "n_samples")
+    law = kinematic_control_law(arm, traj, Km)
+    t_eval = np.linspace(0.0, T, max(n, 2))
+    sol = integrate.solve_ivp(law, (0.0, T), q_init, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
+    if not sol.success:  # pragma: no cover - DOP853 on a smooth right-hand side
+        raise RuntimeError(f"closed-loop integration failed: {sol.message}")
+    return _run(arm, law, traj, sol.t, sol.y.T)
+
+
+def simulate_discrete(
+    arm: Arm,
+    traj: CartesianTrajectory,
+    K: ArrayLike,
+    q0: ArrayLike,
+    *,
+    Tc: float = 1e-3,
+    t_end: float | None = None,
+) -> ClosedLoopRun:
+    """Sampled implementation: the command computed every ``Tc`` and held (``q[k+1] = q[k] + Tc qdot[k]``).
+
+    Parameters
+    ----------
+    arm, traj, K, q0
+        As in :func:`simulate`.
+    Tc : float
+        Sample time (s), > 0.
+    t_end : float, optional
+        End time (s); the nominal motion time by default.
+
+    Returns
+    -------
+    ClosedLoopRun
+        Sampled at ``k Tc``.
+
+    Examples
+    --------
+    >>> from robotics_i.kinematics import anthropomorphic_arm
+    >>> arm = anthropomorphic_arm(1.5, 1.0)
+    >>> traj = linear_trajectory([0, -2, .5], [1, 0, .5], .5, 5.)
+    >>> run = simulate_discrete(arm, traj, [2.0] * 3, [-np.pi / 2, 0, np.pi / 6], Tc=0.01, t_end=0.5)
+    >>> run.t.size
+    51
+    """
+    Km = _gain_matrix(K)
+    q = v.vector(q0, "q0", arm.model.n)
+    dt = v.positive(Tc, "Tc")
+    T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")
+    N = round(T / dt)
+    t = np.arange(N + 1) * dt
+    law = kinematic_control_law(arm, traj, Km)
+    qs = np.empty((N + 1, arm.model.n))
+    qdots = np.empty((N + 1, arm.model.n))
+    qs[0] = q
+    for k in range(N + 1):
+        qdots[k] = law(t[k], qs[k])
+        if k < N:
+            qs[k + 1] = qs[k] + dt * qdots[k]
+    return _run(arm, law, traj, t, qs, qdots)

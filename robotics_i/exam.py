@@ -1,0 +1,226 @@
+"""The exam of 9 January 2015: its data and every value and claim its solution states.
+
+Source: Robotics I, written exam of 9 January 2015, text and solutions
+(``shared/exam/robotics1_exam_2015-01-09.md`` in the project's shared folder).
+
+Data are stored in SI units and radians (angles given in degrees by the exam
+are converted here, once).  Stated values are stored *as printed* (value,
+unit, number of decimals) together with the factor that converts the
+package's SI result to the printed unit; :mod:`robotics_i.check` compares
+them with the computation at half a unit of the last printed digit, and with
+the exact value where the exam gives one.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+__all__ = [
+    "EX1",
+    "EX2",
+    "EX3",
+    "STATED",
+    "STATED_CLAIMS",
+    "Ex1Data",
+    "Ex2Data",
+    "Ex3Data",
+    "StatedClaim",
+    "StatedValue",
+]
+
+DEG = math.pi / 180.0
+
+
+@dataclass(frozen=True)
+class Ex1Data:
+    """Exercise 1: planar 2R arm with incremental encoders.
+
+    Attributes
+    ----------
+    l1, l2 : float
+        Link lengths (m).
+    pulses : tuple of int
+        Encoder pulses per turn at joints 1 and 2.
+    theta_hat : tuple of float
+        Nominal configuration (rad).
+    quadrature : int
+        Counts per pulse (the exam counts one per pulse).
+    """
+
+    l1: float = 0.1492
+    l2: float = 0.1905
+    pulses: tuple[int, int] = (8192, 4096)
+    theta_hat: tuple[float, float] = (45.0 * DEG, -60.0 * DEG)
+    quadrature: int = 1
+
+
+@dataclass(frozen=True)
+class Ex2Data:
+    """Exercise 2: planar RP robot with joint ranges and velocity limits.
+
+    Attributes
+    ----------
+    q1_range : tuple of float
+        Range of the revolute joint (rad).
+    q2_range : tuple of float
+        Range of the prismatic joint (m).
+    V : tuple of float
+        Velocity limits ``(rad/s, m/s)``.
+    """
+
+    q1_range: tuple[float, float] = (0.0, 120.0 * DEG)
+    q2_range: tuple[float, float] = (0.5, 1.0)
+    V: tuple[float, float] = (40.0 * DEG, 1.5)
+
+
+@dataclass(frozen=True)
+class Ex3Data:
+    """Exercise 3: 3R anthropomorphic arm under kinematic control.
+
+    Attributes
+    ----------
+    a2, a3 : float
+        DH link lengths (m); ``d1 = 0`` and ``alpha1 = pi/2`` (Tab. 1).
+    A, B : tuple of float
+        Start and goal of the straight rest-to-rest path (m).
+    v_max, a_max : float
+        Trapezoidal speed law bounds (m/s, m/s^2).
+    theta0 : tuple of float
+        Initial configuration (rad).
+    fraction : float
+        Required error reduction ``|e| <= fraction |e(0)|`` ...
+    deadline_fraction_of_T : float
+        ... from ``t = deadline_fraction_of_T * T`` on.
+    """
+
+    a2: float = 1.5
+    a3: float = 1.0
+    A: tuple[float, float, float] = (0.0, -2.0, 0.5)
+    B: tuple[float, float, float] = (1.0, 0.0, 0.5)
+    v_max: float = 0.5
+    a_max: float = 5.0
+    theta0: tuple[float, float, float] = (-math.pi / 2, 0.0, math.pi / 6)
+    fraction: float = 0.05
+    deadline_fraction_of_T: float = 0.25
+
+
+EX1 = Ex1Data()
+EX2 = Ex2Data()
+EX3 = Ex3Data()
+
+
+@dataclass(frozen=True)
+class StatedValue:
+    """A number the exam's solution states.
+
+    Attributes
+    ----------
+    key : str
+        Identifier, e.g. ``"ex1.max_norm"``; :mod:`robotics_i.check` maps it
+        to the computed quantity.
+    label : str
+        What it is, in words.
+    value : float
+        As printed.
+    unit : str
+        Printed unit (``""`` when dimensionless).
+    decimals : int
+        Printed decimals; the tolerance is ``0.5 * 10**-decimals``.
+    si_factor : float
+        Multiplies the package's SI value to give the printed unit.
+    exact : str or None
+        Exact value (sympy syntax, printed unit) where the exam gives or
+        implies one.
+    """
+
+    key: str
+    label: str
+    value: float
+    unit: str
+    decimals: int
+    si_factor: float = 1.0
+    exact: str | None = None
+
+    @property
+    def tolerance(self) -> float:
+        """Half a unit of the last printed digit."""
+        return 0.5 * 10.0 ** (-self.decimals)
+
+    def printed(self) -> str:
+        """The value as the exam prints it, with its unit."""
+        return f"{self.value:.{self.decimals}f}" + (f" {self.unit}" if self.unit else "")
+
+
+@dataclass(frozen=True)
+class StatedClaim:
+    """A yes/no statement of the exam's solution, e.g. "no singularity is met"."""
+
+    key: str
+    label: str
+    value: bool
+
+
+_MM = 1e3
+_RAD2DEG = 180.0 / math.pi
+
+STATED: tuple[StatedValue, ...] = (
+    # exercise 1
+    StatedValue("ex1.p_hat.x", "nominal position p_hat, x", 0.2895, "m", 4),
+    StatedValue("ex1.p_hat.y", "nominal position p_hat, y", 0.0562, "m", 4),
+    StatedValue("ex1.dtheta.1", "joint 1 resolution", 0.0008, "rad", 4, exact="2*pi/8192"),
+    StatedValue("ex1.dtheta.2", "joint 2 resolution", 0.0015, "rad", 4, exact="2*pi/4096"),
+    StatedValue("ex1.J.11", "J(theta_hat), row 1 col 1", -0.0562, "m", 4),
+    StatedValue("ex1.J.12", "J(theta_hat), row 1 col 2", 0.0493, "m", 4),
+    StatedValue("ex1.J.21", "J(theta_hat), row 2 col 1", 0.2895, "m", 4),
+    StatedValue("ex1.J.22", "J(theta_hat), row 2 col 2", 0.1840, "m", 4),
+    StatedValue("ex1.dp1.x", "dp_1 (signs + +), x", 0.0325, "mm", 4, _MM),
+    StatedValue("ex1.dp1.y", "dp_1 (signs + +), y", 0.5043, "mm", 4, _MM),
+    StatedValue("ex1.dp2.x", "dp_2 (signs + -), x", -0.1187, "mm", 4, _MM),
+    StatedValue("ex1.dp2.y", "dp_2 (signs + -), y", -0.0602, "mm", 4, _MM),
+    StatedValue("ex1.norm1", "|dp_1|", 0.5054, "mm", 4, _MM),
+    StatedValue("ex1.norm2", "|dp_2|", 0.1331, "mm", 4, _MM),
+    StatedValue("ex1.max_norm", "max |dp| (worst case)", 0.5054, "mm", 4, _MM),
+    # exercise 2
+    StatedValue("ex2.A.x", "segment start A, x", 1.0, "m", 0, exact="1"),
+    StatedValue("ex2.A.y", "segment start A, y", 0.0, "m", 0, exact="0"),
+    StatedValue("ex2.B.x", "segment end B, x", -0.5, "m", 1, exact="-1/2"),
+    StatedValue("ex2.B.y", "segment end B, y", 0.8660, "m", 4, exact="sqrt(3)/2"),
+    StatedValue("ex2.L", "longest segment length L", 1.7321, "m", 4, exact="sqrt(3)"),
+    StatedValue("ex2.qA.1", "q_A, joint 1", 0.0, "deg", 0, _RAD2DEG, exact="0"),
+    StatedValue("ex2.qA.2", "q_A, joint 2", 1.0, "m", 0, exact="1"),
+    StatedValue("ex2.qE.1", "q_E (tangent point), joint 1", 60.0, "deg", 0, _RAD2DEG, exact="60"),
+    StatedValue("ex2.qE.2", "q_E (tangent point), joint 2", 0.5, "m", 1, exact="1/2"),
+    StatedValue("ex2.qB.1", "q_B, joint 1", 120.0, "deg", 0, _RAD2DEG, exact="120"),
+    StatedValue("ex2.qB.2", "q_B, joint 2", 1.0, "m", 0, exact="1"),
+    StatedValue("ex2.T", "minimum motion time T", 3.0, "s", 0, exact="3"),
+    StatedValue("ex2.min_speed", "minimum path speed (at E), |E| V1", 0.35, "m/s", 2, exact="pi/9"),
+    # exercise 3
+    StatedValue("ex3.L", "path length L", 2.2361, "m", 4, exact="sqrt(5)"),
+    StatedValue("ex3.L_min_cruise", "v_max^2 / a_max", 0.05, "m", 2, exact="1/20"),
+    StatedValue("ex3.T", "nominal motion time T", 4.5721, "s", 4, exact="2*sqrt(5) + 1/10"),
+    StatedValue("ex3.T_s", "blend time of s(t)", 0.1, "s", 1, exact="1/10"),
+    StatedValue("ex3.path_dist_z0", "min distance of the path from z0", 0.89, "m", 2, exact="2/sqrt(5)"),
+    StatedValue("ex3.p0.x", "p(0), x", 0.0, "m", 4, exact="0"),
+    StatedValue("ex3.p0.y", "p(0), y", -2.3660, "m", 4, exact="-3/2 - sqrt(3)/2"),
+    StatedValue("ex3.p0.z", "p(0), z", 0.5, "m", 1, exact="1/2"),
+    StatedValue("ex3.e0.x", "e(0), x", 0.0, "m", 0, exact="0"),
+    StatedValue("ex3.e0.y", "e(0), y", 0.3660, "m", 4, exact="sqrt(3)/2 - 1/2"),
+    StatedValue("ex3.e0.z", "e(0), z", 0.0, "m", 0, exact="0"),
+    StatedValue("ex3.deadline", "deadline T/4", 1.1430, "s", 4),
+    StatedValue("ex3.k_y", "smallest gain k_y", 2.6209, "1/s", 4),
+    StatedValue("ex3.five_tau", "5 time constants, 5/k_y", 1.9, "s", 1),
+)
+
+STATED_CLAIMS: tuple[StatedClaim, ...] = (
+    StatedClaim("ex1.worst_same_signs", "the worst corner has equal signs", True),
+    StatedClaim("ex2.AB_tangent", "A-B touches the inner boundary (at E)", True),
+    StatedClaim("ex2.joint1_saturated", "joint 1 is at its limit along the whole path", True),
+    StatedClaim("ex2.q2dot_feasible", "|q2dot| <= V2 along the whole motion", True),
+    StatedClaim("ex2.q2dot_max_at_ends", "|q2dot| is largest at A and B", True),
+    StatedClaim("ex3.path_regular", "the nominal path meets no singularity", True),
+    StatedClaim("ex3.ex_ez_zero", "e_x and e_z stay zero", True),
+    StatedClaim("ex3.no_overshoot", "p_y approaches p_d,y without overshoot", True),
+    StatedClaim("ex3.run_regular", "the controlled motion meets no singularity", True),
+    StatedClaim("ex3.all_joints_move", "all joints move during the task", True),
+)

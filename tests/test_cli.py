@@ -1,0 +1,150 @@
+"""The command line contract: solve ex1|ex2|ex3 (text and --json), check, and bad input."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from robotics_i import check as check_module
+from robotics_i.cli import main
+from robotics_i.exam import STATED
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def run_exit(capsys, *argv):
+    """Like run, for calls that argparse ends with SystemExit."""
+    try:
+        code = main(list(argv))
+    except SystemExit as exc:
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_ex1_json_contract(capsys):
+    code, out, err = run(capsys, "solve", "ex1", "--json")
+    d = json.loads(out)
+    assert code == 0 and err == ""
+    for key in ("p_hat", "J", "dtheta", "corners", "max_norm_mm", "max_norm_nonlinear_mm"):
+        assert key in d
+    assert {tuple(c["signs"]) for c in d["corners"]} == {(1, 1), (1, -1), (-1, 1), (-1, -1)}
+    assert set(d["corners"][0]) >= {"signs", "dp_mm", "norm_mm"}
+    assert round(d["max_norm_mm"], 4) == 0.5054
+
+
+def test_ex1_options_change_the_answer(capsys):
+    _, out, _ = run(capsys, "solve", "ex1", "--json", "--quadrature", "4")
+    assert json.loads(out)["max_norm_mm"] == pytest.approx(0.5054 / 4, abs=1e-4)
+    _, out, _ = run(capsys, "solve", "ex1", "--json", "--l1", "0.3", "--l2", "0.2", "--pulses", "1000", "2000",
+                    "--theta-deg", "10", "20")  # fmt: skip
+    d = json.loads(out)
+    assert d["dtheta"] == pytest.approx([2 * np.pi / 1000, 2 * np.pi / 2000])
+    assert d["q_hat"] == pytest.approx(np.radians([10, 20]))
+
+
+def test_ex2_json_contract_and_options(capsys):
+    code, out, _ = run(capsys, "solve", "ex2", "--json")
+    d = json.loads(out)
+    assert code == 0
+    for key in ("A", "B", "L", "T", "saturated_fraction", "max_abs_qdot", "min_path_speed"):
+        assert key in d
+    assert d["T"] == pytest.approx(3.0, abs=1e-9) and d["saturated_fraction"] == [1.0, 0.0]
+    _, out, _ = run(capsys, "solve", "ex2", "--json", "--v2", "0.5")
+    assert json.loads(out)["T"] > 3.0
+    _, out, _ = run(capsys, "solve", "ex2", "--json", "--q1-range-deg", "0", "90", "--q2-range", "0.2", "1",
+                    "--v1-deg-s", "30")  # fmt: skip
+    d = json.loads(out)
+    assert d["L"] == pytest.approx(np.sqrt(2)) and d["T"] == pytest.approx(3.0, abs=1e-9)
+
+
+def test_ex3_json_contract_and_options(capsys):
+    code, out, _ = run(capsys, "solve", "ex3", "--json")
+    d = json.loads(out)
+    assert code == 0
+    for key in ("L", "T", "profile", "p0", "e0", "k_min", "e_ratio_at_deadline", "min_abs_det_J", "min_dist_z0",
+                "joints_move"):  # fmt: skip
+        assert key in d
+    assert d["profile"] == "trapezoidal" and d["k_min"][0] is None and round(d["k_min"][1], 4) == 2.6209
+    assert d["joints_move"] == [True, True, True]
+    _, out, _ = run(capsys, "solve", "ex3", "--json", "--v-max", "2", "--a-max", "1", "--fraction", "0.1",
+                    "--deadline-fraction-of-T", "0.5", "--A", "0", "-2", "0.5", "--B", "0.5", "-1.5", "0.5",
+                    "--a2", "1.5", "--a3", "1", "--theta0-deg", "-90", "0", "30")  # fmt: skip
+    d = json.loads(out)
+    assert d["profile"] == "triangular" and d["k_min"][1] == pytest.approx(-np.log(0.1) / (0.5 * d["T"]))
+
+
+@pytest.mark.parametrize("ex", ["ex1", "ex2", "ex3"])
+def test_text_output_has_units(capsys, ex):
+    code, out, _ = run(capsys, "solve", ex)
+    assert code == 0 and (" m" in out or " mm" in out) and not out.lstrip().startswith("{")
+
+
+def test_check_passes_and_fails_when_a_stated_value_is_wrong(capsys, monkeypatch):
+    code, out, _ = run(capsys, "check")
+    assert code == 0 and f"{len(out.splitlines()) - 1} of {len(out.splitlines()) - 1}" in out
+    wrong = tuple(type(s)(**{**s.__dict__, "value": s.value + 1.0}) if s.key == "ex3.k_y" else s for s in STATED)
+    monkeypatch.setattr(check_module, "STATED", wrong)
+    code, out, _ = run(capsys, "check")
+    assert code == 1 and "DIFF  ex3.k_y" in out
+
+
+BAD = [
+    (["solve", "ex1", "--l1", "-0.1"], "--l1"),
+    (["solve", "ex1", "--l2", "abc"], "--l2"),
+    (["solve", "ex1", "--pulses", "0", "4096"], "--pulses"),
+    (["solve", "ex1", "--pulses", "8192"], "--pulses"),
+    (["solve", "ex1", "--theta-deg", "nan", "0"], "--theta-deg"),
+    (["solve", "ex1", "--quadrature", "3"], "--quadrature"),
+    (["solve", "ex2", "--q1-range-deg", "120", "0"], "--q1-range-deg"),
+    (["solve", "ex2", "--q1-range-deg", "0", "400"], "--q1-range-deg"),
+    (["solve", "ex2", "--q2-range", "1", "0.5"], "--q2-range"),
+    (["solve", "ex2", "--q2-range", "0", "1"], "--q2-range"),
+    (["solve", "ex2", "--q2-range", "-1", "1"], "--q2-range"),
+    (["solve", "ex2", "--v1-deg-s", "0"], "--v1-deg-s"),
+    (["solve", "ex2", "--v2", "-1"], "--v2"),
+    (["solve", "ex3", "--a2", "0"], "--a2"),
+    (["solve", "ex3", "--a3", "x"], "--a3"),
+    (["solve", "ex3", "--A", "0", "-3", "0.5"], "--A"),
+    (["solve", "ex3", "--B", "0", "0", "0"], "--B"),
+    (["solve", "ex3", "--B", "0", "-2", "0.5"], "--B"),
+    (["solve", "ex3", "--v-max", "-1"], "--v-max"),
+    (["solve", "ex3", "--a-max", "0"], "--a-max"),
+    (["solve", "ex3", "--theta0-deg", "0", "0", "0"], "--theta0-deg"),
+    (["solve", "ex3", "--theta0-deg", "0", "0"], "--theta0-deg"),
+    (["solve", "ex3", "--fraction", "1.2"], "--fraction"),
+    (["solve", "ex3", "--fraction", "0"], "--fraction"),
+    (["solve", "ex3", "--deadline-fraction-of-T", "1"], "--deadline-fraction-of-T"),
+    (["solve", "ex4"], "exercise"),
+]
+
+
+@pytest.mark.parametrize("argv, option", BAD, ids=[" ".join(a) for a, _ in BAD])
+def test_bad_input_is_one_line_naming_the_option_exit_2(capsys, argv, option):
+    code, out, err = run_exit(capsys, *argv)
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and option in err and "Traceback" not in err
+
+
+def test_entry_points_run_as_processes():
+    exe = Path(sys.executable).with_name("robotics-i")
+    for cmd in ([sys.executable, "-m", "robotics_i", "solve", "ex1", "--json"], [str(exe), "solve", "ex1", "--json"]):
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=120, check=False)
+        assert proc.returncode == 0, proc.stderr
+        assert round(json.loads(proc.stdout)["max_norm_mm"], 4) == 0.5054
+    proc = subprocess.run([str(exe), "solve", "ex2", "--q2-range", "1", "0.5"], capture_output=True, text=True,
+                          timeout=120, check=False)  # fmt: skip
+    assert proc.returncode == 2 and proc.stdout == "" and len(proc.stderr.splitlines()) == 1
+
+
+def test_import_is_light_and_control_is_lazy():
+    code = "import sys, robotics_i.exercises, robotics_i.cli; print('control' in sys.modules)"
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, check=True)
+    assert proc.stdout.strip() == "False"

@@ -1,0 +1,83 @@
+"""Encoder resolution and the worst-case Cartesian error."""
+
+import itertools
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from robotics_i._validate import InvalidParameterError
+from robotics_i.kinematics import anthropomorphic_arm, planar_2r_arm
+from robotics_i.uncertainty import encoder_resolution, image_polygon, worst_case_error
+
+angle = st.floats(-np.pi, np.pi)
+
+
+def test_resolution_is_one_pulse_and_quadrature_divides_it():
+    assert encoder_resolution([8192, 4096]) == pytest.approx([2 * np.pi / 8192, 2 * np.pi / 4096], rel=1e-15)
+    assert encoder_resolution([1000], quadrature=4) == pytest.approx([2 * np.pi / 4000])
+    assert encoder_resolution(360, quadrature=2) == pytest.approx([np.pi / 360])
+
+
+@given(l1=st.floats(0.1, 1), l2=st.floats(0.1, 1), q=st.tuples(angle, angle), seed=st.integers(0, 2**32 - 1))
+def test_vertex_worst_case_is_never_exceeded_inside_the_box(l1, l2, q, seed):
+    arm = planar_2r_arm(l1, l2)
+    r = encoder_resolution([8192, 4096])
+    res = worst_case_error(arm, q, r)
+    dq = np.random.default_rng(seed).uniform(-1, 1, size=(2000, 2)) * r
+    norms = np.linalg.norm(dq @ res.J.T, axis=1)
+    assert norms.max() <= res.max_norm * (1 + 1e-12)
+    # and the maximum is attained: it is the norm of a vertex image
+    assert res.max_norm == pytest.approx(max(c.norm for c in res.corners))
+
+
+def test_worst_case_is_exact_against_a_fine_boundary_scan():
+    arm = anthropomorphic_arm(1.5, 1.0)
+    r = np.array([1e-3, 2e-3, 5e-4])
+    res = worst_case_error(arm, [0.3, -0.4, 1.1], r)
+    # a convex function on a box: the max over a dense grid on the faces cannot exceed the vertex max
+    g = np.linspace(-1, 1, 21)
+    pts = np.array(list(itertools.product(g, g, g))) * r
+    assert np.linalg.norm(pts @ res.J.T, axis=1).max() == pytest.approx(res.max_norm, rel=1e-12)
+
+
+def test_corner_structure_and_nonlinear_check():
+    res = worst_case_error(planar_2r_arm(0.1492, 0.1905), np.radians([45, -60]), encoder_resolution([8192, 4096]))
+    assert len(res.corners) == 4
+    by_signs = {c.signs: c for c in res.corners}
+    assert np.allclose(by_signs[(1, 1)].dp, -by_signs[(-1, -1)].dp)
+    assert np.allclose(by_signs[(1, -1)].dp, -by_signs[(-1, 1)].dp)
+    # second-order terms are ~ |dq|^2 * link length, far below the first-order error
+    for c in res.corners:
+        assert np.linalg.norm(c.dp_nonlinear - c.dp) < 1e-6
+    assert res.max_norm_nonlinear == pytest.approx(res.max_norm, rel=1e-2)
+
+
+def test_image_polygon_contains_every_image_and_is_the_parallelogram():
+    J = np.array([[-0.0562, 0.0493], [0.2895, 0.1840]])
+    r = [2e-3, 3e-3]
+    poly = image_polygon(J, r)
+    assert poly.shape == (4, 2)
+    x, y = poly[:, 0], poly[:, 1]
+    area = 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
+    assert area == pytest.approx(abs(np.linalg.det(J)) * 4 * r[0] * r[1])  # counter-clockwise: positive
+
+
+@pytest.mark.parametrize(
+    "call, name",
+    [
+        (lambda: encoder_resolution([0, 4096]), "pulses[0]"),
+        (lambda: encoder_resolution([8192, 40.5]), "pulses[1]"),
+        (lambda: encoder_resolution([8192], quadrature=3), "quadrature"),
+        (lambda: encoder_resolution([[1, 2]]), "pulses"),
+        (lambda: worst_case_error(planar_2r_arm(1, 1), [0.0], [1e-3, 1e-3]), "q_hat"),
+        (lambda: worst_case_error(planar_2r_arm(1, 1), [0.0, 0.0], [1e-3, -1e-3]), "resolution"),
+        (lambda: image_polygon(np.eye(3), [1, 1, 1]), "J"),
+        (lambda: image_polygon(np.eye(2), [1]), "resolution"),
+    ],
+)
+def test_bad_input_names_the_parameter(call, name):
+    with pytest.raises(InvalidParameterError) as info:
+        call()
+    assert info.value.parameter == name

@@ -1,0 +1,119 @@
+"""The RP workspace and its longest straight segment, against an independent brute-force search."""
+
+import numpy as np
+import pytest
+from hypothesis import example, given
+from hypothesis import strategies as st
+
+from robotics_i._validate import InvalidParameterError
+from robotics_i.workspace import AnnularSector, longest_segment
+
+
+def inside(ws, P, tol=1e-9):
+    """Independent membership test in polar coordinates."""
+    r = np.hypot(P[..., 0], P[..., 1])
+    phi = np.mod(np.arctan2(P[..., 1], P[..., 0]) - ws.phi_min, 2 * np.pi)
+    width = ws.phi_max - ws.phi_min
+    ang = (phi <= width + 1e-9) | (phi >= 2 * np.pi - 1e-9) | (r < 1e-12) | (width >= 2 * np.pi - 1e-12)
+    return (r >= ws.r_min - tol) & (r <= ws.r_max + tol) & ang
+
+
+def boundary_points(ws, n=48):
+    w = ws.phi_max - ws.phi_min
+    phi = ws.phi_min + np.linspace(0, w, n)
+    arcs = [ws.r_max * np.c_[np.cos(phi), np.sin(phi)], ws.r_min * np.c_[np.cos(phi), np.sin(phi)]]
+    edges = []
+    if w < 2 * np.pi - 1e-12:
+        rr = np.linspace(ws.r_min, ws.r_max, n // 3)
+        for a in (ws.phi_min, ws.phi_max):
+            edges.append(np.c_[rr * np.cos(a), rr * np.sin(a)])
+    return np.concatenate(arcs + edges)
+
+
+def brute_force_longest(ws, n=48, samples=240):
+    P = boundary_points(ws, n)
+    i, j = np.triu_indices(len(P), 1)
+    a, b = P[i], P[j]
+    lam = np.linspace(0, 1, samples)
+    pts = a[:, None, :] + lam[None, :, None] * (b - a)[:, None, :]
+    ok = inside(ws, pts).all(axis=1)
+    lengths = np.linalg.norm(b - a, axis=1)
+    return lengths[ok].max() if ok.any() else 0.0
+
+
+sectors = st.builds(
+    lambda rmin, w, phi0, rmax: AnnularSector(rmin * rmax, rmax, phi0, phi0 + w),
+    st.one_of(st.just(0.0), st.floats(0.0, 0.95)),
+    st.one_of(st.just(2 * np.pi), st.floats(0.05, 2 * np.pi)),
+    st.floats(-np.pi, np.pi),
+    st.floats(0.2, 3.0),
+)
+
+
+@given(ws=sectors)
+@example(ws=AnnularSector(0.5, 1.0, 0.0, np.radians(120)))  # the exam's
+@example(ws=AnnularSector(0.3, 1.0, 0.0, 4.0))  # reflex, tangent family
+@example(ws=AnnularSector(0.9, 1.0, 0.0, 0.3))  # thin: outer to inner corner
+@example(ws=AnnularSector(0.0, 1.0, 0.0, 3.5))  # circular sector wider than pi: a diameter
+@example(ws=AnnularSector(0.6, 1.0, 0.5, 0.5 + 2 * np.pi))  # full annulus
+def test_longest_segment_is_contained_and_not_beaten_by_brute_force(ws):
+    seg = longest_segment(ws)
+    lam = np.linspace(0, 1, 4001)
+    pts = seg.A + lam[:, None] * (seg.B - seg.A)
+    assert inside(ws, pts, tol=1e-7 * ws.r_max).all(), "the segment leaves the workspace"
+    assert seg.length == pytest.approx(np.linalg.norm(seg.B - seg.A))
+    brute = brute_force_longest(ws)
+    assert brute <= seg.length + 2e-3 * ws.r_max, f"brute force found {brute}, ours {seg.length} ({seg.family})"
+    assert seg.length <= brute + 0.15 * ws.r_max  # the grid finds something close
+
+
+def test_exam_segment_joins_the_outer_corners_and_touches_the_inner_circle():
+    seg = longest_segment(AnnularSector(0.5, 1.0, 0.0, np.radians(120)))
+    assert np.allclose(seg.A, [1, 0]) and np.allclose(seg.B, [-0.5, np.sqrt(3) / 2])
+    assert seg.touch is not None and np.allclose(seg.touch, 0.5 * np.array([np.cos(np.pi / 3), np.sin(np.pi / 3)]))
+
+
+def test_closed_form_families():
+    # full annulus: a chord tangent to the inner circle
+    seg = longest_segment(AnnularSector(0.6, 1.0, 0.0, 2 * np.pi))
+    assert seg.length == pytest.approx(2 * np.sqrt(1 - 0.36)) and seg.family == "tangent chord"
+    # a narrow sector: the chord between the outer corners
+    seg = longest_segment(AnnularSector(0.1, 2.0, 0.2, 0.2 + np.pi / 3))
+    assert seg.length == pytest.approx(2.0) and seg.family == "corner-corner"
+    # a disk: the diameter
+    assert longest_segment(AnnularSector(0.0, 1.5, 0.0, 2 * np.pi)).length == pytest.approx(3.0)
+
+
+def test_membership_and_boundary():
+    ws = AnnularSector(0.5, 1.0, 0.0, np.radians(120))
+    assert ws.contains([[0.75, 0.0], [0.0, 0.75], [-0.75, 0.0], [0.2, 0.0]]).tolist() == [True, True, False, False]
+    b = ws.boundary(50)
+    assert np.allclose(b[0], b[-1]) and inside(ws, b, tol=1e-12).all()
+    assert ws.corners().shape == (4, 2)
+    assert AnnularSector(0.0, 1.0, 0.0, 1.0).corners().shape == (3, 2)
+
+
+@pytest.mark.parametrize(
+    "args, name",
+    [
+        ((1.0, 0.5, 0.0, 1.0), "q2 range [r_min, r_max]"),
+        ((-0.1, 0.5, 0.0, 1.0), "q2 range [r_min, r_max]"),
+        ((0.1, 0.5, 1.0, 1.0), "q1 range [phi_min, phi_max]"),
+        ((0.1, 0.5, 0.0, 7.0), "q1 range [phi_min, phi_max]"),
+        ((0.1, "x", 0.0, 1.0), "q2 range [r_min, r_max] (high end)"),
+    ],
+)
+def test_bad_sector_names_the_parameter(args, name):
+    with pytest.raises(InvalidParameterError) as info:
+        AnnularSector(*args)
+    assert info.value.parameter == name
+
+
+def test_free_run_bad_input():
+    ws = AnnularSector(0.5, 1.0, 0.0, 1.0)
+    with pytest.raises(InvalidParameterError, match="start"):
+        ws.free_run([0.0, 0.0], [1.0, 0.0])
+    with pytest.raises(InvalidParameterError, match="direction"):
+        ws.free_run([0.75, 0.0], [0.0, 0.0])
+    with pytest.raises(InvalidParameterError, match="ws"):
+        longest_segment("sector")
