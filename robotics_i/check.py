@@ -16,8 +16,21 @@ import sympy as sp
 
 from .exam import STATED, STATED_CLAIMS, StatedClaim, StatedValue
 from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
+from .uncertainty import Corner
 
-__all__ = ["Comparison", "Results", "check_all", "computed_claims", "computed_values", "solve_all"]
+__all__ = [
+    "Comparison",
+    "Results",
+    "answers",
+    "check_all",
+    "computed_claims",
+    "computed_values",
+    "ex1_values",
+    "ex2_values",
+    "ex3_values",
+    "solve_all",
+    "stated_answers",
+]
 
 
 @dataclass(frozen=True)
@@ -34,27 +47,41 @@ def solve_all() -> Results:
     return Results(solve_ex1(), solve_ex2(), solve_ex3())
 
 
-def _corner(r: Ex1Result, signs: tuple[int, int]):  # type: ignore[no-untyped-def]
+def _corner(r: Ex1Result, signs: tuple[int, int]) -> Corner:
     return next(c for c in r.uncertainty.corners if c.signs == signs)
 
 
-def computed_values(res: Results) -> dict[str, float]:
-    """The computed counterpart (SI units) of every stated value, by key."""
-    u, e2, e3 = res.ex1.uncertainty, res.ex2, res.ex3
-    c1, c2 = _corner(res.ex1, (1, 1)), _corner(res.ex1, (1, -1))
-    prof = e3.traj.profile
-    k_y = e3.k_min[1]
+def ex1_values(r: Ex1Result) -> dict[str, float]:
+    """Computed counterparts (SI units) of the stated values of exercise 1, by key."""
+    u = r.uncertainty
+    c1, c2 = _corner(r, (1, 1)), _corner(r, (1, -1))
     out = {
         "ex1.p_hat.x": u.p_hat[0], "ex1.p_hat.y": u.p_hat[1],
         "ex1.dtheta.1": u.resolution[0], "ex1.dtheta.2": u.resolution[1],
         "ex1.J.11": u.J[0, 0], "ex1.J.12": u.J[0, 1], "ex1.J.21": u.J[1, 0], "ex1.J.22": u.J[1, 1],
         "ex1.dp1.x": c1.dp[0], "ex1.dp1.y": c1.dp[1], "ex1.dp2.x": c2.dp[0], "ex1.dp2.y": c2.dp[1],
         "ex1.norm1": c1.norm, "ex1.norm2": c2.norm, "ex1.max_norm": u.max_norm,
+    }  # fmt: skip
+    return {k: float(x) for k, x in out.items()}
+
+
+def ex2_values(e2: Ex2Result) -> dict[str, float]:
+    """Computed counterparts (SI units) of the stated values of exercise 2, by key."""
+    out = {
         "ex2.A.x": e2.segment.A[0], "ex2.A.y": e2.segment.A[1],
         "ex2.B.x": e2.segment.B[0], "ex2.B.y": e2.segment.B[1], "ex2.L": e2.segment.length,
         "ex2.qA.1": e2.q_A[0], "ex2.qA.2": e2.q_A[1], "ex2.qE.1": e2.q_E[0], "ex2.qE.2": e2.q_E[1],
         "ex2.qB.1": e2.q_B[0], "ex2.qB.2": e2.q_B[1], "ex2.T": e2.timing.T,
         "ex2.min_speed": e2.min_path_speed,
+    }  # fmt: skip
+    return {k: float(x) for k, x in out.items()}
+
+
+def ex3_values(e3: Ex3Result) -> dict[str, float]:
+    """Computed counterparts (SI units) of the stated values of exercise 3, by key."""
+    prof = e3.traj.profile
+    k_y = e3.k_min[1]
+    out = {
         "ex3.L": prof.L, "ex3.L_min_cruise": prof.v_max**2 / prof.a_max, "ex3.T": prof.T,
         "ex3.T_s": prof.T_s, "ex3.path_dist_z0": e3.path_dist_z0,
         "ex3.p0.x": e3.p0[0], "ex3.p0.y": e3.p0[1], "ex3.p0.z": e3.p0[2],
@@ -64,6 +91,47 @@ def computed_values(res: Results) -> dict[str, float]:
         "ex3.five_tau": np.nan if k_y is None else 5.0 / k_y,
     }  # fmt: skip
     return {k: float(x) for k, x in out.items()}
+
+
+def computed_values(res: Results) -> dict[str, float]:
+    """The computed counterpart (SI units) of every stated value, by key."""
+    return {**ex1_values(res.ex1), **ex2_values(res.ex2), **ex3_values(res.ex3)}
+
+
+def answers(result: Ex1Result | Ex2Result | Ex3Result) -> str:
+    """One line per stated value of the exercise: its label and the computed value at the exam's precision.
+
+    For a correct computation the text equals the exam's stated values, so a
+    notebook cell printing it can be checked by nbval against stored output.
+
+    Examples
+    --------
+    >>> print(answers(solve_ex1()).splitlines()[-1])
+    max |dp| (worst case): 0.5054 mm
+    """
+    table = {Ex1Result: ex1_values, Ex2Result: ex2_values, Ex3Result: ex3_values}
+    if type(result) not in table:
+        raise TypeError(f"result: must be an Ex1Result, Ex2Result or Ex3Result, got {type(result).__name__}")
+    values = table[type(result)](result)
+    rows = [_judge(sv, values[sv.key]) for sv in STATED if sv.key in values]
+    return "\n".join(f"{r.stated.label}: {r.computed_printed()}" for r in rows)
+
+
+def stated_answers(exercise: str) -> str:
+    """The text :func:`answers` prints for a correct computation: the exam's stated values of one exercise.
+
+    Parameters
+    ----------
+    exercise : {"ex1", "ex2", "ex3"}
+
+    Examples
+    --------
+    >>> print(stated_answers("ex3").splitlines()[-2])
+    smallest gain k_y: 2.6209 1/s
+    """
+    if exercise not in ("ex1", "ex2", "ex3"):
+        raise ValueError(f"exercise: must be 'ex1', 'ex2' or 'ex3', got {exercise!r}")
+    return "\n".join(f"{sv.label}: {sv.printed()}" for sv in STATED if sv.key.startswith(exercise + "."))
 
 
 def computed_claims(res: Results) -> dict[str, bool]:
@@ -108,7 +176,7 @@ class Comparison:
         In the printed unit, for values.
     ok : bool
     note : str
-        How it was judged, e.g. "|diff| <= 5e-05, exact sqrt(3)".
+        How it was judged, e.g. ``"|diff| <= 5e-05, exact sqrt(3)"``.
     """
 
     stated: StatedValue | StatedClaim

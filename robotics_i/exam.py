@@ -111,6 +111,25 @@ EX3 = Ex3Data()
 
 
 @dataclass(frozen=True)
+class TextSlips:
+    """Values that the solution's prose uses but that disagree with the exam's data (see the errata chapter).
+
+    Attributes
+    ----------
+    V1_as_rad_s : float
+        Exercise 2: the text switches joint 1 to "40 rad/s"; the datum is 40 deg/s.
+    V2_in_text : float
+        Exercise 2: the feasibility sentence checks against 0.5 m/s; the datum is 1.5 m/s.
+    """
+
+    V1_as_rad_s: float = 40.0
+    V2_in_text: float = 0.5
+
+
+SLIPS = TextSlips()
+
+
+@dataclass(frozen=True)
 class StatedValue:
     """A number the exam's solution states.
 

@@ -145,6 +145,9 @@ class KinematicModel:
         End-effector position, a column vector (2 rows for planar robots).
     joints : str
         Joint types, one letter per joint (``"R"`` or ``"P"``).
+    origins : sympy.ImmutableMatrix
+        Positions of the base, of each joint's frame and of the end effector,
+        one per column (for drawing the arm).
 
     Examples
     --------
@@ -160,6 +163,7 @@ class KinematicModel:
     params: tuple[sp.Symbol, ...]
     p: sp.ImmutableMatrix
     joints: str
+    origins: sp.ImmutableMatrix
     _cache: dict = field(default_factory=dict, compare=False, repr=False, hash=False)
 
     @property
@@ -189,9 +193,11 @@ class KinematicModel:
             raise ValueError(f"{self.name}: J is {self.m}x{self.n}, it has no determinant")
         return self._memo("det", lambda: sp.factor(sp.simplify(self.J.det())))
 
-    def numeric(self, what: Literal["p", "J", "det_J"]):  # type: ignore[no-untyped-def]
-        """Numeric function ``g(q_1, ..., q_n, param_1, ...)`` of ``p``, ``J`` or ``det_J``."""
-        expr = {"p": lambda: self.p, "J": lambda: self.J, "det_J": lambda: self.det_J}[what]
+    def numeric(self, what: Literal["p", "J", "det_J", "origins"]):  # type: ignore[no-untyped-def]
+        """Numeric function ``g(q_1, ..., q_n, param_1, ...)`` of ``p``, ``J``, ``det_J`` or ``origins``."""
+        expr = {"p": lambda: self.p, "J": lambda: self.J, "det_J": lambda: self.det_J, "origins": lambda: self.origins}[
+            what
+        ]
         return self._memo("num_" + what, lambda: vectorize(expr(), (*self.q, *self.params)))
 
 
@@ -220,7 +226,7 @@ class Arm:
         if len(self.values) != len(self.model.params):
             raise v.InvalidParameterError("values", f"needs {len(self.model.params)} numbers, got {len(self.values)}")
 
-    def _eval(self, what: Literal["p", "J", "det_J"], q: ArrayLike) -> NDArray[np.float64]:
+    def _eval(self, what: Literal["p", "J", "det_J", "origins"], q: ArrayLike) -> NDArray[np.float64]:
         qa = v.batch(q, "q", self.model.n)
         cols = [qa[..., i] for i in range(self.model.n)]
         return self.model.numeric(what)(*cols, *self.values)
@@ -236,6 +242,10 @@ class Arm:
     def det_J(self, q: ArrayLike) -> NDArray[np.float64]:
         """``det J(q)``, shape ``(...)``."""
         return self._eval("det_J", q)
+
+    def link_points(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Base, joint frames and end effector, shape ``(..., n + 1, m)`` (for drawing the arm)."""
+        return np.swapaxes(self._eval("origins", q), -1, -2)
 
     def solve_J(self, q: ArrayLike, rhs: ArrayLike, *, tol: float = 1e-9) -> NDArray[np.float64]:
         """Solve ``J(q) x = rhs`` for one configuration.
@@ -284,13 +294,17 @@ def dh_model(name: str, rows: Sequence[DHRow], params: Sequence[sp.Symbol]) -> K
         raise v.InvalidParameterError("rows", "needs at least one DH row")
     q = sp.symbols(f"q1:{len(rows) + 1}", real=True)
     T = sp.eye(4)
+    origins = [sp.zeros(3, 1)]
     for qi, row in zip(q, rows, strict=True):
         if row.joint == "R":
             T = T * dh_transform(row.alpha, row.a, row.d, qi + sp.sympify(row.theta))
         else:
             T = T * dh_transform(row.alpha, row.a, qi + sp.sympify(row.d), row.theta)
-    p = sp.ImmutableMatrix(sp.simplify(T[:3, 3]))
-    return KinematicModel(name, tuple(q), tuple(params), p, "".join(r.joint for r in rows))
+        origins.append(sp.simplify(T[:3, 3]))
+    p = sp.ImmutableMatrix(origins[-1])
+    return KinematicModel(
+        name, tuple(q), tuple(params), p, "".join(r.joint for r in rows), sp.ImmutableMatrix.hstack(*origins)
+    )
 
 
 @functools.cache
@@ -304,7 +318,7 @@ def planar_2r() -> KinematicModel:
     """
     l1, l2 = sp.symbols("l1 l2", positive=True)
     chain = dh_model("planar 2R", [DHRow(a=l1), DHRow(a=l2)], [l1, l2])
-    return KinematicModel("planar 2R", chain.q, chain.params, chain.p[:2, 0], "RR")
+    return KinematicModel("planar 2R", chain.q, chain.params, chain.p[:2, 0], "RR", chain.origins[:2, :])
 
 
 @functools.cache
@@ -323,7 +337,9 @@ def planar_rp() -> KinematicModel:
     """
     q1, q2 = sp.symbols("q1 q2", real=True)
     p = sp.ImmutableMatrix([q2 * sp.cos(q1), q2 * sp.sin(q1)])
-    return KinematicModel("planar RP", (q1, q2), (), p, "RP")
+    return KinematicModel(
+        "planar RP", (q1, q2), (), p, "RP", sp.ImmutableMatrix.hstack(sp.zeros(2, 1), sp.zeros(2, 1), p)
+    )
 
 
 @functools.cache

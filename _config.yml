@@ -1,0 +1,62 @@
+# Jupyter Book 1 configuration. Build of record: `make book` (jupyter-book build . -W -n --keep-going).
+title: "Robotics I, 9 January 2015: a verified workbook"
+author: "The robotics_i developers"
+copyright: "2026"
+only_build_toc_files: true
+exclude_patterns: [_build, .venv, "**/.ipynb_checkpoints", tests, requirements, benchmarks, README.md]
+
+execute:
+  execute_notebooks: force        # every build of record runs every chapter against the installed package
+  timeout: 600
+  allow_errors: false
+
+parse:
+  myst_enable_extensions: [amsmath, dollarmath, colon_fence, deflist, substitution]
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_download_button: true
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: classic
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+latex:
+  latex_documents:
+    targetname: book.tex
+
+sphinx:
+  config:
+    # Jupyter Book's default extensions without sphinx_thebe (it writes a CDN address into every page)
+    # and without intersphinx (no inventories offline), then ours; sphinx-mathjax-offline serves
+    # MathJax 3 from _static so that formulas render with no network.
+    extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
+                 sphinx_external_toc, sphinx_design, sphinx_book_theme,
+                 sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx_exercise, sphinx-mathjax-offline]
+    nb_execution_raise_on_error: true
+    nb_execution_show_tb: true
+    nb_ipywidgets_js: {}          # no widget manager from a CDN; the static pages show precomputed cases
+    nb_mime_priority_overrides: [[html, text/markdown, 25]]
+    nb_render_markdown_format: myst
+    myst_dmath_double_inline: true
+    numfig: true
+    math_numfig: true
+    html_show_copyright: false
+    html_last_updated_fmt: ""
+    autodoc_member_order: bysource
+    autodoc_typehints: description
+    autodoc_typehints_format: short
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    napoleon_use_rtype: false
+    # No intersphinx (no network): third-party types cannot be linked, and numpydoc type phrases such as
+    # "array_like, shape (n,)" or "{1, 2, 4}" are split by Sphinx into words that are not classes.
+    nitpick_ignore_regex:
+      - [py:class, "(numpy|np|sympy|sp|scipy|control|matplotlib|collections\\.abc|typing)\\..*"]
+      - [py:class, "(ArrayLike|NDArray|ndarray|array_like|callable|optional|sequence|sympy expression|StateSpace|Figure)"]
+      - [py:class, "(shape|[Nnmk]|[0-9]+|\\{.*|.*\\}|\".*\")"]

@@ -1,0 +1,88 @@
+"""The built book, read in headless Chromium with the network cut off.
+
+Needs ``_build/html`` (``make book``) and Debian's ``chromium``; ``make test`` provides both and sets
+``ROBOTICS_I_REQUIRE_BROWSER=1``, which turns a missing prerequisite into a failure instead of a skip.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+HTML = ROOT / "_build" / "html"
+REQUIRED = os.environ.get("ROBOTICS_I_REQUIRE_BROWSER") == "1"
+
+
+def _missing(reason: str):  # type: ignore[no-untyped-def]
+    if REQUIRED:
+        pytest.fail(reason)
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    if not (HTML / "book" / "index.html").exists():
+        _missing("the book is not built (run `make book`)")
+    if shutil.which("chromium") is None:
+        _missing("Debian's chromium is not installed (`make browser-deps`)")
+    try:
+        import playwright  # noqa: F401
+    except ImportError:
+        _missing("playwright is not installed in this environment")
+    out = tmp_path_factory.mktemp("browser") / "report.json"
+    shots = os.environ.get("ROBOTICS_I_SCREENSHOTS")
+    cmd = [sys.executable, str(Path(__file__).with_name("check_pages.py")), str(HTML), str(out)]
+    if shots:
+        cmd.append(shots)
+    if os.geteuid() == 0 and shutil.which("unshare"):
+        cmd = ["unshare", "-n", *cmd]  # no network interface at all, not even loopback
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600, check=False)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return json.loads(out.read_text())
+
+
+PAGES = ["index", "ex1_uncertainty", "ex2_rp_timing", "ex3_control", "errata", "api"]
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_makes_no_network_request_and_has_no_js_error(report, page):
+    info = report[f"book/{page}.html"]
+    assert info["external_requests"] == []
+    assert info["js_errors"] == []
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_every_formula_is_rendered(report, page):
+    info = report[f"book/{page}.html"]
+    assert info["raw"] == [], f"unrendered math: {info['raw'][:3]}"
+    assert info["leftover"] == [], f"raw TeX in the text: {info['leftover'][:3]}"
+    assert info["n_mjx"] >= info["n_math"]
+
+
+def test_chapters_have_math_figures_and_working_solutions(report):
+    expected_figures = {"ex1_uncertainty": 2, "ex2_rp_timing": 5, "ex3_control": 5, "errata": 1}
+    for page, n in expected_figures.items():
+        info = report[f"book/{page}.html"]
+        assert info["n_mjx"] > 5, page
+        imgs = info["images"]
+        assert len(imgs) >= n and all(w > 0 for _, w in imgs), (page, imgs)
+        assert len([f for f in info["figures"] if f.startswith("fig-")]) >= n, page
+    for page in ("ex1_uncertainty", "ex2_rp_timing", "ex3_control"):
+        drops = report[f"book/{page}.html"]["dropdowns"]
+        assert drops and all(d["hidden_before"] and d["shown_after"] for d in drops), (page, drops)
+
+
+def test_html_references_no_remote_resource():
+    if not (HTML / "book" / "index.html").exists():
+        _missing("the book is not built (run `make book`)")
+    for page in HTML.rglob("*.html"):
+        text = page.read_text(encoding="utf-8")
+        for marker in ("cdn.jsdelivr", "unpkg.com", "cdnjs", "googleapis", "mathjax.org"):
+            assert marker not in text, f"{page.relative_to(HTML)} references {marker}"
