@@ -14,7 +14,7 @@ The symbolic pieces (the error ODE and its solution, the smallest gain that
 meets a deadline, the discrete-time bound) are derived by sympy in
 :func:`error_dynamics_expressions`; the python-control models of the error
 dynamics come from :func:`error_system`.  python-control is imported only
-when that function is called (it takes about 2 s to import).
+when that function is called (it takes about 2 s to import), scipy on the first simulation.
 """
 
 from __future__ import annotations
@@ -26,11 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 from numpy.typing import ArrayLike, NDArray
-from scipy import integrate
 
 from . import _validate as v
 from ._lambdify import vectorize
-from .kinematics import Arm
+from .kinematics import Arm, solve_regular
 from .timing import TrapezoidalProfile
 
 __all__ = [
@@ -238,10 +237,13 @@ def kinematic_control_law(
     [0.0, -0.4226, 1.1547]
     """
     Km = _gain_matrix(K)
+    pJ = arm.point_kinematics()
+    A, u, at = traj.A, traj.direction, traj.profile.s_sdot_at
 
     def qdot(t: float, q: NDArray[np.float64]) -> NDArray[np.float64]:
-        e = traj.p_d(t) - arm.p(q)
-        return arm.solve_J(q, traj.pd_dot(t) + Km @ e)
+        p, J = pJ(q)
+        s, sdot = at(t)
+        return solve_regular(J, sdot * u + Km @ (A + s * u - p), q)
 
     return qdot
 
@@ -336,6 +338,8 @@ def simulate(
     >>> bool(abs(run.e[-1, 1] - run.e[0, 1] * np.exp(-2.0 * run.t[-1])) < 1e-8)
     True
     """
+    from scipy import integrate
+
     Km = _gain_matrix(K)
     q_init = v.vector(q0, "q0", arm.model.n)
     T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")

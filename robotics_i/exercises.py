@@ -12,7 +12,6 @@ from dataclasses import dataclass
 import numpy as np
 import sympy as sp
 from numpy.typing import NDArray
-from scipy import optimize
 
 from . import _validate as v
 from .control import (
@@ -137,6 +136,8 @@ def solve_ex2(data: Ex2Data = EX2, *, closed_form: bool = True) -> Ex2Result:
     >>> round(res.segment.length, 4), round(res.timing.T, 9)
     (1.7321, 3.0)
     """
+    from scipy import optimize
+
     lo, hi = data.q2_range
     if not float(lo) > 0:
         raise v.InvalidParameterError("q2_range", f"LO must be > 0 (at q2 = 0 the angle q1 is undefined), got {lo!r}")

@@ -49,6 +49,7 @@ __all__ = [
     "planar_rp",
     "planar_rp_arm",
     "rp_inverse",
+    "solve_regular",
 ]
 
 
@@ -243,6 +244,33 @@ class Arm:
         """``det J(q)``, shape ``(...)``."""
         return self._eval("det_J", q)
 
+    def point_kinematics(self):  # type: ignore[no-untyped-def]
+        """A fast ``q -> (f(q), J(q))`` for one configuration, without input checks (for inner loops).
+
+        One ``lambdify(..., modules="math", cse=True)`` of ``f`` and ``J`` together, so that their
+        common subexpressions are computed once.
+
+        Examples
+        --------
+        >>> p, J = planar_2r_arm(1.0, 1.0).point_kinematics()(np.array([0.0, np.pi / 2]))
+        >>> (p.round(12) + 0.0).tolist(), (J.round(12) + 0.0).tolist()
+        ([1.0, 1.0], [[-1.0, -1.0], [1.0, 0.0]])
+        """
+        m, n = self.model.m, self.model.n
+        fn = self.model._memo(
+            "point_pJ",
+            lambda: sp.lambdify(
+                (*self.model.q, *self.model.params), [*self.model.p, *self.model.J], modules="math", cse=True
+            ),
+        )
+        values = self.values
+
+        def pJ(q: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+            out = fn(*q, *values)
+            return np.array(out[:m], dtype=float), np.array(out[m:], dtype=float).reshape(m, n)
+
+        return pJ
+
     def link_points(self, q: ArrayLike) -> NDArray[np.float64]:
         """Base, joint frames and end effector, shape ``(..., n + 1, m)`` (for drawing the arm)."""
         return np.swapaxes(self._eval("origins", q), -1, -2)
@@ -258,12 +286,22 @@ class Arm:
         """
         qa = v.vector(q, "q", self.model.n)
         b = v.vector(rhs, "rhs", self.model.m)
-        Jq = self.J(qa)
-        det = float(np.linalg.det(Jq))
-        scale = float(np.prod(np.linalg.norm(Jq, axis=0)))
-        if not abs(det) > tol * max(scale, np.finfo(float).tiny):
-            raise SingularConfigurationError(qa, det)
-        return np.linalg.solve(Jq, b)
+        return solve_regular(self.J(qa), b, qa, tol)
+
+
+def solve_regular(
+    J: NDArray[np.float64], b: NDArray[np.float64], q: NDArray[np.float64], tol: float = 1e-9
+) -> NDArray[np.float64]:
+    """``J^-1 b`` for a square ``J`` evaluated at ``q``, or :class:`SingularConfigurationError`.
+
+    Singular means ``|det J|`` below ``tol`` times the product of the column norms of ``J`` (a
+    scale-free test: 1 for orthogonal columns, 0 for dependent ones).
+    """
+    det = float(np.linalg.det(J))
+    scale = float(np.prod(np.linalg.norm(J, axis=0)))
+    if not abs(det) > tol * max(scale, np.finfo(float).tiny):
+        raise SingularConfigurationError(np.asarray(q, dtype=float), det)
+    return np.linalg.solve(J, b)
 
 
 def dh_model(name: str, rows: Sequence[DHRow], params: Sequence[sp.Symbol]) -> KinematicModel:

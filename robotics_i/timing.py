@@ -23,7 +23,6 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 from numpy.typing import ArrayLike, NDArray
-from scipy import integrate, interpolate, optimize
 
 from . import _validate as v
 from ._lambdify import vectorize
@@ -94,6 +93,13 @@ def _trapezoid_fns():  # type: ignore[no-untyped-def]
     return tuple(vectorize(e[k], args) for k in ("s", "sdot", "sddot"))
 
 
+@functools.cache
+def _trapezoid_point_fn():  # type: ignore[no-untyped-def]
+    e = trapezoid_expressions()
+    args = (e["t"], e["L"], e["a_max"], e["v_peak"], e["T_s"], e["T"])
+    return sp.lambdify(args, (e["s"], e["sdot"]), modules="math", cse=True)
+
+
 @dataclass(frozen=True)
 class TrapezoidalProfile:
     """Rest-to-rest speed profile on a path of length ``L``.
@@ -144,6 +150,10 @@ class TrapezoidalProfile:
     def _eval(self, k: int, t: ArrayLike) -> NDArray[np.float64]:
         ta = v.samples(t, "t")
         return _trapezoid_fns()[k](ta, self.L, self.a_max, self.v_peak, self.T_s, self.T)
+
+    def s_sdot_at(self, t: float) -> tuple[float, float]:
+        """``(s(t), sdot(t))`` at one instant, without input checks (for inner loops)."""
+        return _trapezoid_point_fn()(float(t), self.L, self.a_max, self.v_peak, self.T_s, self.T)
 
     def s(self, t: ArrayLike) -> NDArray[np.float64]:
         """Arc length ``s(t)`` (m); 0 before the start and ``L`` after the end."""
@@ -285,6 +295,8 @@ class MinTimeResult:
         return TimedJointMotion(ta, s, sdot, q, qdot)
 
     def _s_of_t(self, t: NDArray[np.float64]) -> NDArray[np.float64]:
+        from scipy import interpolate  # scipy is imported on first use, not with the package
+
         spline = interpolate.CubicHermiteSpline(self._t_nodes, self._s_nodes, self.sdot_max(self._s_nodes))
         return np.clip(spline(t), 0.0, self.path.L)
 
@@ -323,6 +335,8 @@ def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 20
     >>> round(res.T, 12), res.saturated
     (2.0, (1,))
     """
+    from scipy import integrate
+
     if not isinstance(path, JointPath):
         raise v.InvalidParameterError("path", f"must be a JointPath, got {type(path).__name__}")
     n = path.q.shape[0]
@@ -374,6 +388,8 @@ def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 20
 
 def _roots(fun, grid: NDArray[np.float64], vals: NDArray[np.float64]) -> list[float]:  # type: ignore[no-untyped-def]
     """Roots of ``fun`` bracketed by sign changes of its samples ``vals`` on ``grid``."""
+    from scipy import optimize
+
     out = [float(x) for x, y in zip(grid, vals, strict=True) if y == 0.0]
     idx = np.flatnonzero(vals[:-1] * vals[1:] < 0)
     out += [optimize.brentq(fun, grid[k], grid[k + 1], xtol=1e-15) for k in idx]
