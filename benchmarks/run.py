@@ -73,11 +73,12 @@ def bench_kinematics(repeat: int) -> list[tuple[str, float, str, float, str]]:
         np.abs(arm.J(Q[:200]) - np.array([robot.jacob0(q)[:3] for q in Q[:200]])).max(),
     )
     acc = f"max abs diff {err:.0e}"
+    name = "DH arm: f and J at 10,000 q"
     return [
-        ("DH arm: f and J at 10,000 q (vs DHRobot per q)", t, "DHRobot.fkine/jacob0 loop", median_time(per_config, repeat), acc),
-        ("DH arm: f and J at 10,000 q (vs ETS per q)", t, "ETS.fkine/jacob0 loop (C)", median_time(ets_loop, repeat), acc),
-        ("DH arm: f and J at 10,000 q (vs batch fkine)", t, "DHRobot.fkine(Q) + ETS.jacob0 loop", median_time(batch, repeat), acc),
-    ]  # fmt: skip
+        (f"{name} (vs DHRobot per q)", t, "DHRobot.fkine/jacob0 loop", median_time(per_config, repeat), acc),
+        (f"{name} (vs ETS per q)", t, "ETS.fkine/jacob0 loop (C)", median_time(ets_loop, repeat), acc),
+        (f"{name} (vs batch fkine)", t, "DHRobot.fkine(Q) + ETS.jacob0 loop", median_time(batch, repeat), acc),
+    ]
 
 
 def bench_closed_loop(repeat: int) -> list[tuple[str, float, str, float, str]]:
@@ -175,6 +176,30 @@ def bench_book() -> list[tuple[str, float, str, float, str]]:
              "peer/ours = build cost over the floor")]  # fmt: skip
 
 
+def bench_widgets(repeat: int) -> list[tuple[str, float]]:
+    """One explorer update as a reader triggers it: solve again, redraw, render the PNG the notebook shows."""
+    import io
+
+    from robotics_i.explore import Ex1Explorer, Ex2Explorer, Ex3Explorer
+
+    rows = []
+    for cls, key, values in (
+        (Ex1Explorer, "N1", (4096, 8192)),
+        (Ex2Explorer, "V2", (0.5, 1.5)),
+        (Ex3Explorer, "k_y", (2.0, 3.0)),
+    ):
+        ex = cls()
+        state = {"i": 0}
+
+        def one_update(ex=ex, key=key, values=values, state=state) -> None:
+            state["i"] += 1
+            ex.controls[key].value = values[state["i"] % 2]  # the control's callback solves and redraws
+            ex.figure.savefig(io.BytesIO(), format="png")
+
+        rows.append((f"{cls.__name__}: change {key}", median_time(one_update, repeat)))
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
@@ -188,6 +213,9 @@ def main() -> None:
     print("|---|---|---|---|---|---|")
     for name, ours, peer, theirs, acc in rows:
         print(f"| {name} | {fmt(ours)} | {peer} | {fmt(theirs)} | {theirs / ours:.1f} | {acc} |")
+    print(f"\n| widget update: solve + redraw + PNG (median of {args.repeat}) | time |\n|---|---|")
+    for name, t in bench_widgets(args.repeat):
+        print(f"| {name} | {fmt(t)} |")
 
 
 if __name__ == "__main__":

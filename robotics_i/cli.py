@@ -21,7 +21,7 @@ import numpy as np
 from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
 from .kinematics import SingularConfigurationError, UnreachablePointError
 
-__all__ = ["ex1_dict", "ex2_dict", "ex3_dict", "main"]
+__all__ = ["data_dict", "ex1_dict", "ex2_dict", "ex3_dict", "main"]
 
 DEG = math.pi / 180.0
 
@@ -240,7 +240,53 @@ def _parser() -> _Parser:
         q.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
     sub.add_parser("check", help="every stated value of the exam beside the computed one")
+
+    var = sub.add_parser("variant", help="a practice variant of an exercise: its data and its solution")
+    var.add_argument("exercise", choices=("ex1", "ex2", "ex3"))
+    var.add_argument("--seed", type=_seed, default=0, metavar="N", help="variant number, an integer >= 0")
+    var.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
     return p
+
+
+def _seed(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}")
+    return n
+
+
+def data_dict(data: Ex1Data | Ex2Data | Ex3Data) -> dict[str, Any]:
+    """The data of an exercise as a JSON object (SI units, angles in rad)."""
+    return _jsonable(dict(data.__dict__))
+
+
+def _data_text(data: Ex1Data | Ex2Data | Ex3Data) -> str:
+    if isinstance(data, Ex1Data):
+        rows = [
+            ("link lengths l1, l2", f"{data.l1:g}, {data.l2:g}", "m"),
+            ("encoder pulses per turn", f"{data.pulses[0]}, {data.pulses[1]}", ""),
+            ("counts per pulse (quadrature)", f"{data.quadrature}", ""),
+            ("nominal configuration", ", ".join(f"{x / DEG:g}" for x in data.theta_hat), "deg"),
+        ]
+    elif isinstance(data, Ex2Data):
+        rows = [
+            ("range of joint 1", ", ".join(f"{x / DEG:g}" for x in data.q1_range), "deg"),
+            ("range of joint 2", ", ".join(f"{x:g}" for x in data.q2_range), "m"),
+            ("velocity limits", f"{data.V[0] / DEG:g} deg/s, {data.V[1]:g} m/s", ""),
+        ]
+    else:
+        rows = [
+            ("link lengths a2, a3", f"{data.a2:g}, {data.a3:g}", "m"),
+            ("A", ", ".join(f"{x:g}" for x in data.A), "m"),
+            ("B", ", ".join(f"{x:g}" for x in data.B), "m"),
+            ("v_max, a_max", f"{data.v_max:g} m/s, {data.a_max:g} m/s^2", ""),
+            ("initial configuration", ", ".join(f"{x / DEG:.4f}" for x in data.theta0), "deg"),
+            ("requirement", f"|e| <= {data.fraction:g} |e(0)| from t = {data.deadline_fraction_of_T:g} T on", ""),
+        ]
+    return _table(rows)
 
 
 def _solve(args: argparse.Namespace) -> dict[str, Any] | str:
@@ -277,6 +323,22 @@ def _solve(args: argparse.Namespace) -> dict[str, Any] | str:
     return ex3_dict(res3) if args.json else _ex3_text(res3)
 
 
+def _variant(args: argparse.Namespace) -> int:
+    from .variants import variant
+
+    var = variant(args.exercise, args.seed)
+    solution = {"ex1": ex1_dict, "ex2": ex2_dict, "ex3": ex3_dict}[args.exercise]
+    text = {"ex1": _ex1_text, "ex2": _ex2_text, "ex3": _ex3_text}[args.exercise]
+    if args.json:
+        out = {"exercise": args.exercise, "seed": args.seed, "data": data_dict(var.data),
+               "features": list(var.features), "solution": solution(var.result)}  # fmt: skip
+        print(json.dumps(out))
+    else:
+        print(f"Exercise {args.exercise[-1]}, variant {args.seed}\n\nData\n{_data_text(var.data)}")
+        print(f"\nSolution ({'; '.join(var.features)})\n{text(var.result)}")
+    return 0
+
+
 def _check() -> int:
     from .check import check_all
 
@@ -302,6 +364,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.command == "check":
         return _check()
+    if args.command == "variant":
+        return _variant(args)
     try:
         out = _solve(args)
     except SingularConfigurationError as exc:

@@ -14,6 +14,7 @@ from typing import ParamSpec
 
 import numpy as np
 from matplotlib import pyplot as plt
+from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
@@ -27,6 +28,7 @@ __all__ = [
     "arm3d_figure",
     "discrete_vs_continuous_figure",
     "error_components_figure",
+    "error_norm_axes",
     "error_norm_figure",
     "executed_path_figure",
     "joint_motion_figure",
@@ -53,19 +55,30 @@ def _styled(fn: Callable[P, Figure]) -> Callable[P, Figure]:
     return wrapper
 
 
-def _fig(w: float = 7.5, h: float = 4.0, **kw) -> tuple[Figure, object]:  # type: ignore[no-untyped-def]
-    fig, ax = plt.subplots(figsize=(w, h), layout="constrained", **kw)
-    return fig, ax
+def _fig(w: float = 7.5, h: float = 4.0, fig: Figure | None = None, **kw) -> tuple[Figure, object]:  # type: ignore[no-untyped-def]
+    """A new figure, or ``fig`` cleared and re-divided (the explorers redraw into one figure)."""
+    if fig is None:
+        fig, ax = plt.subplots(figsize=(w, h), layout="constrained", **kw)
+        return fig, ax
+    fig.clear()
+    return fig, fig.subplots(**kw)
+
+
+def _axes(ax: Axes | None, w: float, h: float) -> tuple[Figure, Axes]:
+    """Draw into ``ax`` if given (part of a larger figure), else into a new figure."""
+    if ax is None:
+        return _fig(w, h)  # type: ignore[return-value]
+    return ax.figure, ax  # type: ignore[return-value]
 
 
 # ------------------------------------------------------------------------ exercise 1
 
 
 @_styled
-def uncertainty_figure(res: Ex1Result) -> Figure:
+def uncertainty_figure(res: Ex1Result, *, fig: Figure | None = None) -> Figure:
     """The joint-resolution box (left) and its image through ``J(theta_hat)`` (right), with the corners."""
     u = res.uncertainty
-    fig, (a1, a2) = _fig(9.0, 4.2, ncols=2)
+    fig, (a1, a2) = _fig(9.0, 4.2, fig=fig, ncols=2)
     box = image_polygon(np.eye(2), u.resolution) * 1e3
     a1.add_patch(Polygon(box, closed=True, fc="#dbe9f6", ec=_BLUE))
     img = image_polygon(u.J, u.resolution) * 1e3
@@ -120,10 +133,10 @@ def linearisation_figure(res: Ex1Result, scales: np.ndarray | None = None) -> Fi
 
 
 @_styled
-def workspace_figure(res: Ex2Result) -> Figure:
+def workspace_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
     """The RP workspace with the longest segment A-B and the point E where it touches the inner circle."""
     ws, seg = res.workspace, res.segment
-    fig, ax = _fig(6.0, 5.0)
+    fig, ax = _axes(ax, 6.0, 5.0)
     b = ws.boundary(400)
     ax.fill(b[:, 0], b[:, 1], fc="#e8f0f8", ec=_BLUE, lw=1.2, label="workspace")
     ax.plot(*np.c_[seg.A, seg.B], color=_RED, lw=2.2, label=f"A-B, L = {seg.length:.4f} m")
@@ -212,12 +225,12 @@ def joint_motion_figure(res: Ex2Result) -> Figure:
 
 
 @_styled
-def speed_limits_figure(res: Ex2Result) -> Figure:
+def speed_limits_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
     """The speed each joint allows along the path, ``V_i / |q_i'(s)|``; the lower envelope is the optimum."""
     tm = res.timing
     s = np.linspace(0.0, res.path.L, 1201)
     lim = tm.sdot_limits(s)
-    fig, ax = _fig(7.0, 3.8)
+    fig, ax = _axes(ax, 7.0, 3.8)
     for i, col in enumerate((_BLUE, _ORANGE)):
         ax.plot(s, lim[:, i], color=col, label=f"joint {i + 1}: $V_{i + 1}/|q_{i + 1}'(s)|$")
     ax.plot(s, tm.sdot_max(s), color="k", lw=2.5, alpha=0.35, label=r"$\dot s_{\max}(s)$ (used)")
@@ -267,21 +280,24 @@ def error_components_figure(res: Ex3Result) -> Figure:
     return fig
 
 
+def error_norm_axes(ax: Axes, runs: dict[str, ClosedLoopRun], fraction: float, deadline: float, title: str) -> None:
+    """Draw ``|e(t)|`` of one or more runs (label -> run) with the bound ``fraction |e(0)|`` and the deadline."""
+    n0 = float(np.linalg.norm(next(iter(runs.values())).e[0]))
+    for (label, run), col, lw in zip(runs.items(), (_RED, "k", _BLUE), (2.0, 1.0, 1.0), strict=False):
+        ax.plot(run.t, np.linalg.norm(run.e, axis=1) * 1e3, color=col, lw=lw, label=label)
+    ax.axhline(fraction * n0 * 1e3, color=_GREY, ls="--", label=f"{fraction:.0%} of $\\|e(0)\\|$")
+    ax.axvline(deadline, color=_BLUE, ls=":", label=f"deadline {deadline:.4f} s")
+    ax.set(xlabel="t [s]", ylabel="[mm]", title=title)
+    ax.legend()
+    ax.grid(alpha=0.3)
+
+
 @_styled
 def error_norm_figure(res: Ex3Result) -> Figure:
     """``|e(t)|`` with the required bound and the deadline."""
-    run = res.run
-    n = np.linalg.norm(run.e, axis=1)
-    n0 = np.linalg.norm(res.e0)
-    f = res.data.fraction
     fig, ax = _fig(7.0, 3.8)
-    ax.plot(run.t, n * 1e3, color=_RED, lw=2, label=r"$\|e(t)\|$")
-    ax.axhline(f * n0 * 1e3, color=_GREY, ls="--", label=f"{f:.0%} of $\\|e(0)\\|$")
-    ax.axvline(res.deadline, color=_BLUE, ls=":", label=f"deadline {res.deadline:.4f} s")
-    ax.plot(res.deadline, res.e_ratio_at_deadline * n0 * 1e3, "o", color=_BLUE)
-    ax.set(xlabel="t [s]", ylabel="[mm]", title="error norm with the smallest gains")
-    ax.legend()
-    ax.grid(alpha=0.3)
+    error_norm_axes(ax, {r"$\|e(t)\|$": res.run}, res.data.fraction, res.deadline, "error norm with the smallest gains")
+    ax.plot(res.deadline, res.e_ratio_at_deadline * np.linalg.norm(res.e0) * 1e3, "o", color=_BLUE)
     return fig
 
 

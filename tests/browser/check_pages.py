@@ -19,6 +19,9 @@ PAGES = [
     "book/ex2_rp_timing.html",
     "book/ex3_control.html",
     "book/errata.html",
+    "book/variants_ex1.html",
+    "book/variants_ex2.html",
+    "book/variants_ex3.html",
     "book/api.html",
 ]
 ARGS = [
@@ -82,6 +85,24 @@ def main(html_dir: str, out: str, shots: str | None = None) -> None:
                 page.wait_for_timeout(300)
                 drops.append({"hidden_before": not before, "shown_after": content.is_visible()})
             info["dropdowns"] = drops
+            anims = []
+            for anim in page.query_selector_all(".animation"):
+                img = anim.query_selector("img")
+                first = img.get_attribute("src")
+                anim.query_selector("button[title='Next frame']").click()
+                page.wait_for_timeout(200)
+                anims.append({
+                    "png": first.startswith("data:image/png;base64,"),
+                    "n_buttons": len(anim.query_selector_all("button")),
+                    "frame_changed": img.get_attribute("src") != first,
+                    "slider_moved": anim.query_selector("input.anim-slider").input_value() != "0",
+                })  # fmt: skip
+            info["animations"] = anims
+            info["image_bytes"] = sum(
+                (root / Path(rel).parent / src).stat().st_size
+                for src in page.eval_on_selector_all("img", "els => els.map(e => e.getAttribute('src'))")
+                if src and not src.startswith("data:")
+            )
             info["external_requests"] = external
             info["js_errors"] = errors
             info["bytes"] = (root / rel).stat().st_size

@@ -48,7 +48,10 @@ def report(tmp_path_factory):
     return json.loads(out.read_text())
 
 
-PAGES = ["index", "ex1_uncertainty", "ex2_rp_timing", "ex3_control", "errata", "api"]
+PAGES = [
+    "index", "ex1_uncertainty", "ex2_rp_timing", "ex3_control", "errata",
+    "variants_ex1", "variants_ex2", "variants_ex3", "api",
+]  # fmt: skip
 
 
 @pytest.mark.parametrize("page", PAGES)
@@ -72,11 +75,24 @@ def test_chapters_have_math_figures_and_working_solutions(report):
         info = report[f"book/{page}.html"]
         assert info["n_mjx"] > 5, page
         imgs = info["images"]
-        assert len(imgs) >= n and all(w > 0 for _, w in imgs), (page, imgs)
+        assert len(imgs) >= n and all(w > 0 for _, w in imgs), (page, [i for i in imgs if i[1] == 0])
         assert len([f for f in info["figures"] if f.startswith("fig-")]) >= n, page
-    for page in ("ex1_uncertainty", "ex2_rp_timing", "ex3_control"):
+    for page in ("ex1_uncertainty", "ex2_rp_timing", "ex3_control", "variants_ex1", "variants_ex2", "variants_ex3"):
         drops = report[f"book/{page}.html"]["dropdowns"]
         assert drops and all(d["hidden_before"] and d["shown_after"] for d in drops), (page, drops)
+
+
+@pytest.mark.parametrize("page", ["ex2_rp_timing", "ex3_control"])
+def test_animations_are_embedded_and_play(report, page):
+    (anim,) = report[f"book/{page}.html"]["animations"]
+    assert anim["png"] and anim["n_buttons"] >= 9
+    assert anim["frame_changed"] and anim["slider_moved"], "the 'next frame' button did not advance the animation"
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_page_weight_is_under_5_mb(report, page):
+    info = report[f"book/{page}.html"]
+    assert info["bytes"] + info["image_bytes"] < 5e6
 
 
 def test_html_references_no_remote_resource():

@@ -1,0 +1,275 @@
+"""Interactive "what if" explorers for the notebooks (ipywidgets).
+
+Each explorer shows controls for the data of one exercise, solves it again with the package's solvers
+whenever a control changes, and redraws its figure and a one-line summary. Use it in Jupyter::
+
+    from robotics_i.explore import Ex2Explorer
+    Ex2Explorer()            # the last expression of a cell displays the controls
+
+The computation is :meth:`compute` (a pure function of the control values, also used by the book's
+static tables of precomputed cases); :meth:`update` is the callback the controls call. ipywidgets is
+imported when an explorer is created.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from matplotlib import pyplot as plt
+
+from .control import ClosedLoopRun, linear_trajectory, simulate, simulate_discrete
+from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data
+from .exercises import Ex1Result, Ex2Result, solve_ex1, solve_ex2
+from .kinematics import SingularConfigurationError, anthropomorphic_arm
+from .plots import STYLE, error_norm_axes, speed_limits_figure, uncertainty_figure, workspace_figure
+
+__all__ = ["Ex1Explorer", "Ex2Explorer", "Ex3Case", "Ex3Explorer"]
+
+DEG = math.pi / 180.0
+PULSES = (256, 512, 1024, 2048, 4096, 8192, 16384, 32768, 65536)
+
+
+class _Explorer:
+    """Controls + summary + figure; subclasses define the controls, :meth:`compute`, :meth:`draw`, :meth:`describe`."""
+
+    size = (9.0, 4.0)
+
+    def __init__(self) -> None:
+        import ipywidgets as w
+
+        self.controls: dict[str, Any] = self._controls(w)
+        self.summary = w.HTML()
+        self.output = w.Output()
+        with plt.ioff(), plt.rc_context(STYLE):
+            self.figure = plt.figure(figsize=self.size, layout="constrained")
+        for c in self.controls.values():
+            c.observe(lambda _change: self.update(), names="value")
+        rows = list(self.controls.values())
+        self.widget = w.VBox([w.HBox(rows[: (len(rows) + 1) // 2]), w.HBox(rows[(len(rows) + 1) // 2 :]),
+                              self.summary, self.output])  # fmt: skip
+        self.result: Any = None
+        self.update()
+
+    def _controls(self, w: Any) -> dict[str, Any]:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def values(self) -> dict[str, Any]:
+        """The current value of every control."""
+        return {k: c.value for k, c in self.controls.items()}
+
+    def update(self) -> None:
+        """Solve with the current values, then redraw the figure and the summary."""
+        from IPython import get_ipython
+        from IPython.display import clear_output, display
+
+        try:
+            self.result = self.compute(**self.values())
+        except ValueError as exc:  # a combination of values with no answer: say so, keep the last figure
+            self.summary.value = f"<b>no solution:</b> {exc}"
+            return
+        with plt.rc_context(STYLE):
+            self.draw(self.result)
+        self.summary.value = self.describe(self.result)
+        if getattr(get_ipython(), "kernel", None) is not None:  # a notebook: show the new figure in place
+            with self.output:
+                clear_output(wait=True)
+                display(self.figure)
+
+    @staticmethod
+    def compute(**values: Any) -> Any:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def draw(self, result: Any) -> None:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def describe(self, result: Any) -> str:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _ipython_display_(self) -> None:
+        from IPython.display import display
+
+        display(self.widget)
+
+
+class Ex1Explorer(_Explorer):
+    """Exercise 1: encoder counts, nominal configuration and quadrature -> worst-case error.
+
+    Examples
+    --------
+    >>> ex = Ex1Explorer()
+    >>> ex.controls["quadrature"].value = 4   # the callback solves again
+    >>> round(ex.result.uncertainty.max_norm * 1e3, 4)
+    0.1263
+    """
+
+    def _controls(self, w: Any) -> dict[str, Any]:
+        t1, t2 = (round(x / DEG, 6) for x in EX1.theta_hat)
+        return {
+            "N1": w.Dropdown(options=PULSES, value=EX1.pulses[0], description="N1 pulses"),
+            "N2": w.Dropdown(options=PULSES, value=EX1.pulses[1], description="N2 pulses"),
+            "quadrature": w.ToggleButtons(options=(1, 2, 4), value=EX1.quadrature, description="counts/pulse"),
+            "theta1_deg": w.FloatSlider(value=t1, min=-180, max=180, step=1, description="θ1 [deg]"),
+            "theta2_deg": w.FloatSlider(value=t2, min=-180, max=180, step=1, description="θ2 [deg]"),
+        }
+
+    @staticmethod
+    def compute(*, N1: int, N2: int, quadrature: int, theta1_deg: float, theta2_deg: float) -> Ex1Result:
+        """Exercise 1 with these encoders and this configuration (the exam's link lengths)."""
+        data = Ex1Data(EX1.l1, EX1.l2, (int(N1), int(N2)), (theta1_deg * DEG, theta2_deg * DEG), int(quadrature))
+        return solve_ex1(data)
+
+    def draw(self, result: Ex1Result) -> None:
+        uncertainty_figure(result, fig=self.figure)
+
+    def describe(self, result: Ex1Result) -> str:
+        u = result.uncertainty
+        sg = " ".join("+" if s > 0 else "−" for s in u.worst.signs)
+        det = abs(np.linalg.det(u.J))
+        return f"max |Δp| = <b>{u.max_norm * 1e3:.4f} mm</b> at the corner ({sg}); |det J| = {det:.4f} m²"
+
+
+class Ex2Explorer(_Explorer):
+    """Exercise 2: joint ranges and velocity limits -> longest segment, minimum time, saturated joint.
+
+    Examples
+    --------
+    >>> ex = Ex2Explorer()
+    >>> ex.controls["V2"].value = 0.5
+    >>> round(ex.result.timing.T, 4), bool(ex.result.timing.saturated_fraction[1] > 0)
+    (3.4217, True)
+    """
+
+    size = (10.0, 4.2)
+
+    def _controls(self, w: Any) -> dict[str, Any]:
+        lo, hi = (round(x / DEG) for x in EX2.q1_range)
+        return {
+            "q1_range_deg": w.IntRangeSlider(value=(lo, hi), min=-180, max=360, step=5, description="q1 [deg]"),
+            "q2_range": w.FloatRangeSlider(value=EX2.q2_range, min=0.05, max=2.0, step=0.05, description="q2 [m]"),
+            "V1_deg_s": w.FloatSlider(value=round(EX2.V[0] / DEG, 6), min=5, max=180, step=5, description="V1 [deg/s]"),
+            "V2": w.FloatSlider(value=EX2.V[1], min=0.05, max=3.0, step=0.05, description="V2 [m/s]"),
+        }  # fmt: skip
+
+    @staticmethod
+    def compute(*, q1_range_deg: tuple[int, int], q2_range: tuple[float, float], V1_deg_s: float,
+                V2: float) -> Ex2Result:  # fmt: skip
+        """Exercise 2 with these ranges and limits."""
+        lo, hi = q1_range_deg
+        data = Ex2Data((lo * DEG, hi * DEG), (float(q2_range[0]), float(q2_range[1])), (V1_deg_s * DEG, float(V2)))
+        return solve_ex2(data, closed_form=False)
+
+    def draw(self, result: Ex2Result) -> None:
+        self.figure.clear()
+        a1, a2 = self.figure.subplots(1, 2, width_ratios=(1, 1.4))
+        workspace_figure(result, ax=a1)
+        speed_limits_figure(result, ax=a2)
+
+    def describe(self, result: Ex2Result) -> str:
+        f = result.timing.saturated_fraction
+        return (
+            f"L = {result.segment.length:.4f} m ({result.segment.family}); <b>T = {result.timing.T:.4f} s</b>; "
+            f"saturated: joint 1 on {f[0]:.0%}, joint 2 on {f[1]:.0%} of the path"
+        )
+
+
+@dataclass(frozen=True)
+class Ex3Case:
+    """Exercise 3 with given gains and sample time: the continuous and the sampled closed loops.
+
+    Attributes
+    ----------
+    T, deadline : float
+        Nominal motion time and deadline (s).
+    run : ClosedLoopRun
+        The continuous closed loop.
+    run_d : ClosedLoopRun or None
+        The sampled (``Tc``) closed loop; None when it diverged into a singular configuration.
+    ratio, ratio_d : float
+        ``|e(deadline)| / |e(0)|`` of each.
+    meets, meets_d : bool
+        Whether ``|e(t)| <= fraction |e(0)|`` for every sample from the deadline on.
+    stable_d : bool
+        Whether every gain is below the sampled-loop bound ``2 / Tc``.
+    """
+
+    T: float
+    deadline: float
+    fraction: float
+    run: ClosedLoopRun
+    run_d: ClosedLoopRun | None
+    ratio: float
+    ratio_d: float
+    meets: bool
+    meets_d: bool
+    stable_d: bool
+
+
+def _meets(run: ClosedLoopRun, deadline: float, fraction: float) -> tuple[float, bool]:
+    n = np.linalg.norm(run.e, axis=1)
+    after = run.t >= deadline - 1e-12
+    ratio = float(np.interp(deadline, run.t, n) / n[0])
+    return ratio, bool(np.all(n[after] <= fraction * n[0] * (1 + 1e-9)))
+
+
+class Ex3Explorer(_Explorer):
+    """Exercise 3: gains, speed and acceleration bounds and the sample time -> the error and the 5 % test.
+
+    Examples
+    --------
+    >>> ex = Ex3Explorer()
+    >>> ex.controls["k_y"].value = 2.0       # below the smallest gain: misses the deadline
+    >>> ex.result.meets
+    False
+    """
+
+    size = (8.0, 3.8)
+
+    def _controls(self, w: Any) -> dict[str, Any]:
+        slider = dict(min=-1, max=2, step=0.01, base=10)
+        return {
+            "k_x": w.FloatLogSlider(value=3.0, description="k_x [1/s]", **slider),
+            "k_y": w.FloatLogSlider(value=3.0, description="k_y [1/s]", **slider),
+            "k_z": w.FloatLogSlider(value=3.0, description="k_z [1/s]", **slider),
+            "v_max": w.FloatSlider(value=EX3.v_max, min=0.1, max=2.0, step=0.05, description="v_max [m/s]"),
+            "a_max": w.FloatSlider(value=EX3.a_max, min=0.2, max=10.0, step=0.1, description="a_max [m/s²]"),
+            "Tc": w.FloatLogSlider(value=1e-2, min=-3, max=-0.3, step=0.05, base=10, description="Tc [s]"),
+        }
+
+    @staticmethod
+    def compute(*, k_x: float, k_y: float, k_z: float, v_max: float, a_max: float, Tc: float) -> Ex3Case:
+        """Exercise 3's arm, path and initial configuration with these gains, bounds and sample time."""
+        arm = anthropomorphic_arm(EX3.a2, EX3.a3)
+        traj = linear_trajectory(EX3.A, EX3.B, v_max, a_max)
+        K = np.array([k_x, k_y, k_z])
+        T = traj.profile.T
+        deadline = EX3.deadline_fraction_of_T * T
+        run = simulate(arm, traj, K, EX3.theta0, n_samples=401)
+        ratio, meets = _meets(run, deadline, EX3.fraction)
+        try:
+            run_d: ClosedLoopRun | None = simulate_discrete(arm, traj, K, EX3.theta0, Tc=Tc)
+        except SingularConfigurationError:  # an unstable sampled loop can drive the arm into a singularity
+            run_d = None
+        ratio_d, meets_d = (math.inf, False) if run_d is None else _meets(run_d, deadline, EX3.fraction)
+        return Ex3Case(T, deadline, EX3.fraction, run, run_d, ratio, ratio_d, meets, meets_d, bool(np.all(K < 2 / Tc)))
+
+    def draw(self, result: Ex3Case) -> None:
+        self.figure.clear()
+        ax = self.figure.subplots()
+        runs = {"continuous": result.run}
+        if result.run_d is not None:
+            runs[f"sampled, Tc = {self.controls['Tc'].value:.3g} s"] = result.run_d
+        error_norm_axes(ax, runs, result.fraction, result.deadline, "error norm")
+        top = 1.2 * float(np.linalg.norm(result.run.e[0])) * 1e3
+        ax.set_ylim(0, top)
+
+    def describe(self, result: Ex3Case) -> str:
+        ok = lambda b: "meets" if b else "<b>misses</b>"  # noqa: E731
+        return (
+            f"T = {result.T:.4f} s; at the deadline {result.deadline:.4f} s: |e|/|e(0)| = {result.ratio:.4f} "
+            f"(continuous, {ok(result.meets)} the {result.fraction:.0%} bound), {result.ratio_d:.4f} "
+            f"(sampled, {ok(result.meets_d)}); sampled loop "
+            + ("stable (k &lt; 2/Tc)" if result.stable_d else "<b>beyond the bound 2/Tc</b>")
+        )

@@ -1,0 +1,257 @@
+"""Practice variants of the three exercises: new data of the same kind, reproducible from a seed.
+
+``variant("ex2", seed)`` draws the data of a new exercise 2 from ``numpy.random.default_rng(seed)``
+(ranges chosen so that the answer is well posed, rounded so that it reads like an exam), solves it
+with the same general solvers as the exam, and describes what makes it different. The same seed
+always gives the same variant, so an instructor can print a sheet and its key.
+
+:func:`first_seed` finds the first seed whose variant has a given character, e.g. a second velocity
+limit that becomes active along the path, so that the book's practice pages show each kind of answer.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from . import _validate as v
+from .exam import Ex1Data, Ex2Data, Ex3Data
+from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
+from .kinematics import SingularConfigurationError, UnreachablePointError, anthropomorphic_arm, anthropomorphic_inverse
+
+__all__ = ["EXERCISES", "Variant", "data_markdown", "first_seed", "solution_markdown", "variant"]
+
+EXERCISES = ("ex1", "ex2", "ex3")
+DEG = np.pi / 180.0
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One practice variant, solved.
+
+    Attributes
+    ----------
+    exercise : str
+        ``"ex1"``, ``"ex2"`` or ``"ex3"``.
+    seed : int
+    data : Ex1Data or Ex2Data or Ex3Data
+        The variant's data (SI units, radians).
+    result : Ex1Result or Ex2Result or Ex3Result
+        Its solution.
+    features : tuple of str
+        What characterises the answer, e.g. ``"joint 2 saturated on part of the path"``.
+    """
+
+    exercise: str
+    seed: int
+    data: Ex1Data | Ex2Data | Ex3Data
+    result: Ex1Result | Ex2Result | Ex3Result
+    features: tuple[str, ...]
+
+
+def _ex1(rng: np.random.Generator) -> Ex1Data:
+    lengths = rng.uniform(0.1, 0.6, size=2).round(3)
+    pulses = rng.choice([1024, 2048, 4096, 8192, 16384], size=2)
+    theta = np.array([rng.integers(-90, 91), rng.choice([-1, 1]) * rng.integers(15, 151)], dtype=float)
+    quad = int(rng.choice([1, 1, 4]))
+    return Ex1Data(float(lengths[0]), float(lengths[1]), (int(pulses[0]), int(pulses[1])), tuple(theta * DEG), quad)
+
+
+def _ex2(rng: np.random.Generator) -> Ex2Data:
+    lo = float(rng.integers(-18, 19) * 5)
+    width = float(rng.integers(6, 31) * 10)
+    r_lo = round(float(rng.uniform(0.2, 0.8)), 2)
+    r_hi = round(r_lo + float(rng.uniform(0.3, 1.0)), 2)
+    V1 = float(rng.integers(4, 19) * 5)
+    V2 = round(float(rng.uniform(0.2, 2.0)), 1)
+    return Ex2Data((lo * DEG, (lo + width) * DEG), (r_lo, r_hi), (V1 * DEG, V2))
+
+
+def _ex3(rng: np.random.Generator) -> Ex3Data:
+    a2, a3 = (float(x) for x in rng.uniform(0.8, 1.8, size=2).round(1))
+    lo, hi = abs(a2 - a3), a2 + a3
+
+    def point() -> np.ndarray:
+        r = rng.uniform(lo + 0.25 * (hi - lo), lo + 0.85 * (hi - lo))
+        phi = rng.uniform(-np.pi, np.pi)
+        z = rng.uniform(-0.5, 0.5) * r
+        rho = np.sqrt(r**2 - z**2)
+        return np.array([rho * np.cos(phi), rho * np.sin(phi), z]).round(2)
+
+    A = point()
+    B = A + rng.uniform(-1.0, 1.0, size=3).round(2) * rng.choice([0.3, 1.0])
+    v_max = round(float(rng.uniform(0.2, 1.0)), 1)
+    a_max = round(float(rng.uniform(0.5, 5.0)), 1)
+    arm = anthropomorphic_arm(a2, a3)
+    q_A = anthropomorphic_inverse(A, arm, elbow=str(rng.choice(["down", "up"])))  # type: ignore[arg-type]
+    mask = rng.choice([0.0, 1.0], size=3)
+    mask[rng.integers(3)] = 1.0  # start off the path: at least one joint away from the inverse kinematics of A
+    theta0 = q_A + mask * rng.choice([-1.0, 1.0], size=3) * rng.uniform(0.05, 0.2, size=3)
+    fraction = float(rng.choice([0.02, 0.05, 0.1]))
+    share = float(rng.choice([0.2, 0.25, 0.5]))
+    return Ex3Data(a2, a3, tuple(A), tuple(B), v_max, a_max, tuple(theta0), fraction, share)
+
+
+_DRAW: dict[str, Callable[[np.random.Generator], Any]] = {"ex1": _ex1, "ex2": _ex2, "ex3": _ex3}
+_SOLVE: dict[str, Callable[[Any], Any]] = {
+    "ex1": solve_ex1,
+    "ex2": lambda d: solve_ex2(d, closed_form=False),
+    "ex3": lambda d: solve_ex3(d, n_samples=401),
+}
+
+
+def _features(exercise: str, res: Any) -> tuple[str, ...]:
+    if exercise == "ex1":
+        u = res.uncertainty
+        same = len(set(u.worst.signs)) == 1
+        out = [f"worst corner: {'equal' if same else 'opposite'} signs", f"quadrature x{res.data.quadrature}"]
+        if abs(np.linalg.det(u.J)) < 0.05 * np.prod(np.linalg.norm(u.J, axis=0)):
+            out.append("close to a singular configuration")
+        return tuple(out)
+    if exercise == "ex2":
+        frac = res.timing.saturated_fraction
+        out = [f"longest segment: {res.segment.family}"]
+        out.append("touches the inner circle" if res.segment.touch is not None else "does not touch the inner circle")
+        if 0 < frac[1] < 1:
+            out.append("joint 2 saturated on part of the path")
+        elif frac[1] == 1:
+            out.append("joint 2 saturated on the whole path")
+        else:
+            out.append("joint 1 saturated on the whole path")
+        return tuple(out)
+    nonzero = sum(k is not None for k in res.k_min)
+    return (
+        f"{res.traj.profile.kind} speed profile",
+        f"initial error on {nonzero} " + ("axis" if nonzero == 1 else "axes"),
+        "all joints move" if all(res.joints_move) else "some joint stays still",
+    )
+
+
+def variant(exercise: str, seed: int) -> Variant:
+    """The practice variant number ``seed`` of an exercise, solved.
+
+    Draws are repeated (from the same generator, so deterministically) until the data give a
+    well-posed exercise: a reachable path with no singularity for exercise 3.
+
+    Parameters
+    ----------
+    exercise : {"ex1", "ex2", "ex3"}
+    seed : int
+        Non-negative.
+
+    Returns
+    -------
+    Variant
+
+    Examples
+    --------
+    >>> var = variant("ex2", 3)
+    >>> var.data == variant("ex2", 3).data
+    True
+    """
+    v.choice(exercise, "exercise", EXERCISES)
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise v.InvalidParameterError("seed", f"must be an integer >= 0, got {seed!r}")
+    rng = np.random.default_rng([int(seed), EXERCISES.index(exercise)])
+    for _ in range(100):
+        data = _DRAW[exercise](rng)
+        try:
+            res = _SOLVE[exercise](data)
+        except (v.InvalidParameterError, SingularConfigurationError, UnreachablePointError):
+            continue
+        return Variant(exercise, int(seed), data, res, _features(exercise, res))
+    raise RuntimeError(f"no well-posed variant of {exercise} found for seed {seed}")  # pragma: no cover
+
+
+def first_seed(exercise: str, feature: str, *, start: int = 0, limit: int = 200) -> int:
+    """The first seed from ``start`` whose variant has a feature containing ``feature``.
+
+    Examples
+    --------
+    >>> "triangular speed profile" in variant("ex3", first_seed("ex3", "triangular")).features
+    True
+    """
+    v.choice(exercise, "exercise", EXERCISES)
+    for seed in range(start, start + limit):
+        if any(feature in f for f in variant(exercise, seed).features):
+            return seed
+    raise ValueError(f"feature: no variant of {exercise} with {feature!r} in seeds {start}..{start + limit - 1}")
+
+
+def _table(rows: list[tuple[str, str]], head: tuple[str, str]) -> str:
+    return f"| {head[0]} | {head[1]} |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in rows)
+
+
+def _vec(x: Any, nd: int = 4) -> str:
+    return "(" + ", ".join(f"{round(float(c), nd) + 0.0:.{nd}f}" for c in np.atleast_1d(x)) + ")"
+
+
+def data_markdown(var: Variant) -> str:
+    """The variant's data as a Markdown table (lengths in m, angles in degrees)."""
+    d = var.data
+    if isinstance(d, Ex1Data):
+        rows = [
+            ("link lengths $l_1$, $l_2$", f"{d.l1:g} m, {d.l2:g} m"),
+            ("encoder pulses per turn", f"{d.pulses[0]}, {d.pulses[1]}"),
+            ("counts per pulse (quadrature)", f"{d.quadrature}"),
+            ("nominal configuration", ", ".join(f"{x / DEG:g}°" for x in d.theta_hat)),
+        ]
+    elif isinstance(d, Ex2Data):
+        rows = [
+            ("range of $q_1$", " to ".join(f"{x / DEG:g}°" for x in d.q1_range)),
+            ("range of $q_2$", " to ".join(f"{x:g} m" for x in d.q2_range)),
+            ("velocity limits", f"{d.V[0] / DEG:g} °/s, {d.V[1]:g} m/s"),
+        ]
+    else:
+        rows = [
+            ("link lengths $a_2$, $a_3$ (Tab. 1 otherwise)", f"{d.a2:g} m, {d.a3:g} m"),
+            ("$A$, $B$", f"{_vec(d.A, 2)} m, {_vec(d.B, 3)} m"),
+            ("$v_{\\max}$, $a_{\\max}$", f"{d.v_max:g} m/s, {d.a_max:g} m/s²"),
+            ("$\\theta(0)$", ", ".join(f"{x / DEG:.4f}°" for x in d.theta0)),
+            ("requirement", f"$\\lVert e\\rVert \\le {d.fraction:g}\\,\\lVert e(0)\\rVert$ from "
+                            f"$t = {d.deadline_fraction_of_T:g}\\,T$ on"),
+        ]  # fmt: skip
+    return _table(rows, ("datum", "value"))
+
+
+def solution_markdown(var: Variant) -> str:
+    """The variant's answers as a Markdown table, computed by the package's solvers."""
+    r = var.result
+    if isinstance(r, Ex1Result):
+        u = r.uncertainty
+        sg = ", ".join("+" if s > 0 else "−" for s in u.worst.signs)
+        rows = [
+            ("$\\hat p$", f"{_vec(u.p_hat)} m"),
+            ("joint resolution", f"{_vec(u.resolution * 1e3)} mrad"),
+            ("worst corner", f"({sg})"),
+            ("$\\max\\lVert\\Delta p\\rVert$", f"**{u.max_norm * 1e3:.4f} mm**"),
+        ]
+    elif isinstance(r, Ex2Result):
+        tm = r.timing
+        rows = [
+            ("$A$, $B$", f"{_vec(r.segment.A)} m, {_vec(r.segment.B)} m"),
+            ("$L$", f"{r.segment.length:.4f} m ({r.segment.family})"),
+            ("touch point on the inner circle", "none" if r.segment.touch is None else f"{_vec(r.segment.touch)} m"),
+            ("minimum time $T$", f"**{tm.T:.4f} s**"),
+            ("saturated share of the path (joint 1, joint 2)",
+             f"{tm.saturated_fraction[0]:.1%}, {tm.saturated_fraction[1]:.1%}"),
+            ("largest $\\lvert\\dot q_1\\rvert$, $\\lvert\\dot q_2\\rvert$",
+             f"{r.max_abs_qdot[0] / DEG:.2f} °/s, {r.max_abs_qdot[1]:.4f} m/s"),
+        ]  # fmt: skip
+    else:
+        prof = r.traj.profile
+        ks = ", ".join("any > 0" if k is None else f"{k:.4f}" for k in r.k_min)
+        rows = [
+            ("$L$, profile", f"{prof.L:.4f} m, {prof.kind}"),
+            ("$T$ (blend time)", f"**{prof.T:.4f} s** ({prof.T_s:.4f} s)"),
+            ("$e(0)$", f"{_vec(r.e0)} m"),
+            ("smallest $k_x$, $k_y$, $k_z$", f"**{ks}** s⁻¹"),
+            ("$\\lVert e\\rVert/\\lVert e(0)\\rVert$ at the deadline (simulated)", f"{r.e_ratio_at_deadline:.4f}"),
+            ("min $\\lvert\\det J\\rvert$, min distance from $z_0$", f"{np.abs(r.run.det_J).min():.4f} m³, "
+                                                                   f"{r.run.dist_z0.min():.4f} m"),
+            ("joints that move", ", ".join(str(i + 1) for i, m in enumerate(r.joints_move) if m)),
+        ]  # fmt: skip
+    return _table(rows, ("quantity", "answer"))
