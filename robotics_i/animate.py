@@ -83,7 +83,7 @@ def arm3d_animation(res: Ex3Result, frames: int = 48, dpi: int = 60) -> FuncAnim
     n = np.linalg.norm(run.e, axis=1)
     A, B = res.traj.A, res.traj.B
     with plt.rc_context(STYLE):
-        fig = plt.figure(figsize=(5.2, 4.4), dpi=dpi, layout="constrained")
+        fig = plt.figure(figsize=(6.0, 5.0), dpi=dpi, layout="constrained")
         ax = fig.add_subplot(projection="3d")
         ax.plot(*np.c_[A, B], color="#7f7f7f", lw=3, alpha=0.6)
         (arm,) = ax.plot([], [], [], "-o", color="#1f77b4", lw=3, ms=4)
@@ -94,6 +94,7 @@ def arm3d_animation(res: Ex3Result, frames: int = 48, dpi: int = 60) -> FuncAnim
         lo, hi = allp.min(axis=0) - 0.2, allp.max(axis=0) + 0.2
         ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xlabel="x", ylabel="y", zlabel="z")
         ax.set_box_aspect(hi - lo)
+        ax.locator_params(nbins=4)
         ax.view_init(elev=22, azim=-60)
 
         def draw(k: int):  # type: ignore[no-untyped-def]

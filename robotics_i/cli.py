@@ -53,14 +53,22 @@ _real = _number("(finite)")
 _fraction = _number("in (0, 1)", lambda x: 0 < x < 1)
 
 
-def _pulses(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 1, got {text!r}")
-    return n
+def _integer(minimum: int) -> Callable[[str], int]:
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            n = minimum - 1
+        if n < minimum:
+            raise argparse.ArgumentTypeError(f"must be an integer >= {minimum}, got {text!r}")
+        return n
+
+    parse.__name__ = "integer"
+    return parse
+
+
+_pulses = _integer(1)
+_seed = _integer(0)
 
 
 def _fail(option: str, message: str) -> NoReturn:
@@ -246,16 +254,6 @@ def _parser() -> _Parser:
     var.add_argument("--seed", type=_seed, default=0, metavar="N", help="variant number, an integer >= 0")
     var.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
     return p
-
-
-def _seed(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}") from None
-    if n < 0:
-        raise argparse.ArgumentTypeError(f"must be an integer >= 0, got {text!r}")
-    return n
 
 
 def data_dict(data: Ex1Data | Ex2Data | Ex3Data) -> dict[str, Any]:
