@@ -30,9 +30,10 @@ lint: $(STAMP)
 	$(BIN)/ruff format --check .
 
 ## Every test: lint, unit and property tests, doctests, nbval on the chapters, cross-checks,
+## (ROBOTICS_I_STRICT=1: a missing browser, book or cross-check library fails instead of skipping)
 ## and the offline browser test of the freshly built book.
 test: $(STAMP) browser-deps lint book
-	ROBOTICS_I_REQUIRE_BROWSER=1 $(BIN)/python -m pytest -q
+	ROBOTICS_I_STRICT=1 $(BIN)/python -m pytest -q
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

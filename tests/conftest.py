@@ -1,6 +1,14 @@
-"""Shared test settings: hypothesis profiles (a CI run keeps the example counts modest)."""
+"""Shared test settings: hypothesis profiles.
+
+Locally each run draws new examples; under CI (``CI`` set) the draws are derandomised, so a CI run is
+reproducible, and the example counts stay modest for a 2-core machine.
+"""
+
+import os
 
 from hypothesis import HealthCheck, settings
 
-settings.register_profile("default", max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-settings.load_profile("default")
+common = {"max_examples": 60, "deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
+settings.register_profile("default", **common)
+settings.register_profile("ci", derandomize=True, **common)
+settings.load_profile("ci" if os.environ.get("CI") else "default")

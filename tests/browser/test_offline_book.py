@@ -1,7 +1,7 @@
 """The built book, read in headless Chromium with the network cut off.
 
 Needs ``_build/html`` (``make book``) and Debian's ``chromium``; ``make test`` provides both and sets
-``ROBOTICS_I_REQUIRE_BROWSER=1``, which turns a missing prerequisite into a failure instead of a skip.
+``ROBOTICS_I_STRICT=1``, which turns a missing prerequisite into a failure instead of a skip.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML = ROOT / "_build" / "html"
-REQUIRED = os.environ.get("ROBOTICS_I_REQUIRE_BROWSER") == "1"
+REQUIRED = os.environ.get("ROBOTICS_I_STRICT") == "1"
 
 
 def _missing(reason: str):  # type: ignore[no-untyped-def]

@@ -1,7 +1,7 @@
 """Cross-checks against independent libraries (the ``crosscheck`` extra).
 
 Skipped, with the reason, only when the extra is not installed; ``make test`` installs it from the lock
-file and sets ``ROBOTICS_I_REQUIRE_BROWSER=1``, under which a missing library fails instead.
+file and sets ``ROBOTICS_I_STRICT=1``, under which a missing library fails instead.
 """
 
 import importlib.util
@@ -17,7 +17,7 @@ def pytest_collection_modifyitems(config, items):
     if not missing:
         return
     reason = f"crosscheck extra not installed ({', '.join(missing)}): pip install -e .[crosscheck]"
-    if os.environ.get("ROBOTICS_I_REQUIRE_BROWSER") == "1":  # make test / CI: everything must run
+    if os.environ.get("ROBOTICS_I_STRICT") == "1":  # make test / CI: everything must run
         raise pytest.UsageError(reason)
     for item in items:
         if "crosscheck" in str(item.fspath):
