@@ -9,6 +9,8 @@ matplotlib is imported when this module is.
 from __future__ import annotations
 
 import functools
+import inspect
+import typing
 from collections.abc import Callable
 from typing import ParamSpec
 
@@ -18,6 +20,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
 
+from . import _validate as v
 from .control import ClosedLoopRun
 from .exercises import Ex1Result, Ex2Result, Ex3Result
 from .uncertainty import image_polygon, worst_case_error
@@ -47,8 +50,15 @@ STYLE = {"font.size": 11, "axes.titlesize": 12, "legend.fontsize": 9, "figure.dp
 
 
 def _styled(fn: Callable[P, Figure]) -> Callable[P, Figure]:
+    """Draw with :data:`STYLE`, after checking that the first argument is the solved exercise the figure needs."""
+    first = next(iter(inspect.signature(fn).parameters))
+    expected = typing.get_type_hints(fn)[first]
+
     @functools.wraps(fn)
     def wrapper(*args: P.args, **kwargs: P.kwargs) -> Figure:
+        if not args or not isinstance(args[0], expected):
+            got = type(args[0]).__name__ if args else "nothing"
+            raise v.InvalidParameterError(first, f"must be an {expected.__name__} (a solved exercise), got {got}")
         with plt.rc_context(STYLE):
             return fn(*args, **kwargs)
 
@@ -112,7 +122,9 @@ def uncertainty_figure(res: Ex1Result, *, fig: Figure | None = None) -> Figure:
 def linearisation_figure(res: Ex1Result, scales: np.ndarray | None = None) -> Figure:
     """How far the linearised worst case is from the exact one as the joint box grows."""
     u = res.uncertainty
-    k = np.logspace(0, 3, 31) if scales is None else np.asarray(scales, dtype=float)
+    k = np.logspace(0, 3, 31) if scales is None else v.samples(scales, "scales")
+    if k.ndim != 1 or k.size < 2 or np.any(k <= 0):
+        raise v.InvalidParameterError("scales", "must be at least two positive box scale factors")
     lin, nonlin = [], []
     for f in k:
         r = worst_case_error(res.arm, u.q_hat, u.resolution * f)
