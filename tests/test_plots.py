@@ -4,7 +4,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import numpy as np
 import pytest
 from matplotlib import pyplot as plt
 
@@ -57,9 +56,10 @@ def test_linearisation_figure_checks_its_scales(results):
 
 
 def test_animations_are_self_contained_html(results):
+    before = len(plt.get_fignums())
     html = to_html(rp_animation(results[1], frames=4))
+    assert len(plt.get_fignums()) == before  # to_html closes the animation's figure
     assert html.count("data:image/png;base64,") == 4 or "frames[3]" in html
     assert "font-awesome" not in html and "https://" not in html and "Next frame" in html
     html3 = to_html(arm3d_animation(results[2], frames=3))
     assert "frames[2]" in html3 and "https://" not in html3
-    assert np.all([plt.fignum_exists(n) is False for n in plt.get_fignums()])
