@@ -195,11 +195,13 @@ class KinematicModel:
         return self._memo("det", lambda: sp.factor(sp.simplify(self.J.det())))
 
     def numeric(self, what: Literal["p", "J", "det_J", "origins"]):  # type: ignore[no-untyped-def]
-        """Numeric function ``g(q_1, ..., q_n, param_1, ...)`` of ``p``, ``J``, ``det_J`` or ``origins``."""
-        expr = {"p": lambda: self.p, "J": lambda: self.J, "det_J": lambda: self.det_J, "origins": lambda: self.origins}[
-            what
-        ]
-        return self._memo("num_" + what, lambda: vectorize(expr(), (*self.q, *self.params)))
+        """Batched numeric function ``g(q_1, ..., q_n, param_1, ...)`` of ``p``, ``J``, ``det_J`` or ``origins``."""
+        return self._memo("num_" + what, lambda: vectorize(getattr(self, what), (*self.q, *self.params)))
+
+    def numeric_point(self):  # type: ignore[no-untyped-def]
+        """Scalar numeric function ``(q_1, ..., q_n, param_1, ...) -> [*p, *J]`` (``math`` module, one cse)."""
+        args = (*self.q, *self.params)
+        return self._memo("point_pJ", lambda: sp.lambdify(args, [*self.p, *self.J], modules="math", cse=True))
 
 
 @dataclass(frozen=True)
@@ -257,12 +259,7 @@ class Arm:
         ([1.0, 1.0], [[-1.0, -1.0], [1.0, 0.0]])
         """
         m, n = self.model.m, self.model.n
-        fn = self.model._memo(
-            "point_pJ",
-            lambda: sp.lambdify(
-                (*self.model.q, *self.model.params), [*self.model.p, *self.model.J], modules="math", cse=True
-            ),
-        )
+        fn = self.model.numeric_point()
         values = self.values
 
         def pJ(q: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:

@@ -277,12 +277,11 @@ class MinTimeResult:
 
     def sdot_limits(self, s: ArrayLike) -> NDArray[np.float64]:
         """Per-joint speed bounds ``V_i / |q_i'(s)|``, shape ``(..., n)``."""
-        g = np.abs(self.path.dq_of(s)) / self.V
         with np.errstate(divide="ignore"):
-            return 1.0 / g
+            return 1.0 / _ratios(self.path, self.V, v.samples(s, "s"))
 
     def sample(self, t: ArrayLike) -> TimedJointMotion:
-        """The optimal motion at times ``t`` (s), clipped to ``[0, T]`` only at rest ends."""
+        """The optimal motion at times ``t`` (s) in ``[0, T]`` (rounding just outside is clipped)."""
         ta = v.samples(t, "t")
         if ta.ndim != 1:
             raise v.InvalidParameterError("t", f"must be a 1-D array of times, got shape {ta.shape}")
@@ -301,10 +300,14 @@ class MinTimeResult:
         return np.clip(spline(t), 0.0, self.path.L)
 
 
+def _ratios(path: JointPath, V: NDArray[np.float64], s: ArrayLike) -> NDArray[np.float64]:
+    """``|q_i'(s)| / V_i``: the time per unit of path each joint needs at its limit, shape ``(..., n)``."""
+    return np.abs(path.dq_of(s)) / V
+
+
 def _sdot_max(path: JointPath, V: NDArray[np.float64], s: NDArray[np.float64]) -> NDArray[np.float64]:
-    g = np.max(np.abs(path.dq_of(s)) / V, axis=-1)
     with np.errstate(divide="ignore"):
-        return 1.0 / g
+        return 1.0 / np.max(_ratios(path, V, s), axis=-1)
 
 
 def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 2001) -> MinTimeResult:
@@ -349,7 +352,7 @@ def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 20
     L = path.L
 
     def ratios(s: ArrayLike) -> NDArray[np.float64]:
-        return np.abs(path.dq_of(s)) / Va
+        return _ratios(path, Va, s)
 
     def g(s: float) -> float:
         return float(np.max(ratios(s)))
