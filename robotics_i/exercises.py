@@ -22,7 +22,7 @@ from .control import (
     simulate,
 )
 from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
-from .kinematics import Arm, anthropomorphic_arm, planar_2r_arm, planar_rp_arm
+from .kinematics import Arm, anthropomorphic_arm, planar_2r_arm, planar_rp_arm, rp_inverse_expression
 from .timing import JointPath, MinTimeResult, RPClosedForm, min_time_velocity_limited, rp_saturated_closed_form
 from .uncertainty import UncertaintyResult, encoder_resolution, worst_case_error
 from .workspace import AnnularSector, Segment, longest_segment
@@ -61,9 +61,9 @@ def solve_ex1(data: Ex1Data = EX1) -> Ex1Result:
 def rp_line_path(A: NDArray[np.float64], B: NDArray[np.float64], q1_A: float) -> JointPath:
     """The RP robot's joint path along the segment ``A -> B``, by arc length ``s``.
 
-    ``q1(s)`` is measured continuously from ``q1_A`` (the angle of ``A`` in
-    the joint range), ``q2(s) = |p(s)|``: the inverse kinematics of
-    :func:`~robotics_i.kinematics.rp_inverse` written along the line.
+    The symbolic inverse kinematics (:func:`~robotics_i.kinematics.rp_inverse_expression`) is applied
+    to ``p(s)`` seen from a frame turned by ``q1_A`` (the angle of ``A`` in the joint range), so that
+    ``q1(s)`` is continuous from ``q1_A`` even where the path crosses the angle ``pi``.
 
     Examples
     --------
@@ -75,9 +75,10 @@ def rp_line_path(A: NDArray[np.float64], B: NDArray[np.float64], q1_A: float) ->
     L = float(np.hypot(*(B - A)))
     u = (B - A) / L
     px, py = A[0] + u[0] * s, A[1] + u[1] * s
-    q1 = q1_A + sp.atan2(A[0] * py - A[1] * px, A[0] * px + A[1] * py)
-    q2 = sp.sqrt(px**2 + py**2)
-    return JointPath(s, sp.ImmutableMatrix([q1, q2]), L)
+    c, sn = np.cos(q1_A), np.sin(q1_A)
+    (x, y), ik = rp_inverse_expression()
+    q = ik.subs({x: c * px + sn * py, y: -sn * px + c * py}, simultaneous=True)
+    return JointPath(s, sp.ImmutableMatrix([q1_A + q[0], q[1]]), L)
 
 
 @dataclass(frozen=True)
@@ -150,8 +151,9 @@ def solve_ex2(data: Ex2Data = EX2, *, closed_form: bool = True) -> Ex2Result:
     path = rp_line_path(seg.A, seg.B, q1_A)
     timing = min_time_velocity_limited(path, V)
     s_grid = np.unique(np.concatenate([np.linspace(0.0, path.L, 4001), timing.breaks]))
-    qdot = np.abs(path.dq_of(s_grid)) * timing.sdot_max(s_grid)[:, None]
-    i_min = int(np.argmin(timing.sdot_max(s_grid)))
+    sd = timing.sdot_max(s_grid)
+    qdot = np.abs(path.dq_of(s_grid)) * sd[:, None]
+    i_min = int(np.argmin(sd))
     lo_s, hi_s = s_grid[max(i_min - 1, 0)], s_grid[min(i_min + 1, s_grid.size - 1)]
     opt = optimize.minimize_scalar(lambda x: float(timing.sdot_max(x)), bounds=(lo_s, hi_s), method="bounded",
                                    options={"xatol": 1e-12})  # fmt: skip
@@ -170,7 +172,7 @@ def solve_ex2(data: Ex2Data = EX2, *, closed_form: bool = True) -> Ex2Result:
         ))  # fmt: skip
     return Ex2Result(
         data, planar_rp_arm(), ws, seg, path, q_A, q_E, q_B, timing,
-        qdot.max(axis=0), min(float(opt.fun), float(timing.sdot_max(s_grid).min())), cf, dev,
+        qdot.max(axis=0), min(float(opt.fun), float(sd.min())), cf, dev,
     )  # fmt: skip
 
 

@@ -49,6 +49,7 @@ __all__ = [
     "planar_rp",
     "planar_rp_arm",
     "rp_inverse",
+    "rp_inverse_expression",
     "solve_regular",
 ]
 
@@ -427,9 +428,23 @@ def anthropomorphic_arm(a2: float, a3: float, d1: float = 0.0) -> Arm:
 
 
 @functools.cache
-def _rp_inverse_fn():  # type: ignore[no-untyped-def]
+def rp_inverse_expression() -> tuple[tuple[sp.Symbol, sp.Symbol], sp.ImmutableMatrix]:
+    """Symbolic inverse kinematics of the planar RP robot: ``((p_x, p_y), [atan2(p_y, p_x), |p|])``.
+
+    Examples
+    --------
+    >>> (px, py), q = rp_inverse_expression()
+    >>> q.T
+    Matrix([[atan2(p_y, p_x), sqrt(p_x**2 + p_y**2)]])
+    """
     px, py = sp.symbols("p_x p_y", real=True)
-    return vectorize(sp.ImmutableMatrix([sp.atan2(py, px), sp.sqrt(px**2 + py**2)]), (px, py))
+    return (px, py), sp.ImmutableMatrix([sp.atan2(py, px), sp.sqrt(px**2 + py**2)])
+
+
+@functools.cache
+def _rp_inverse_fn():  # type: ignore[no-untyped-def]
+    syms, expr = rp_inverse_expression()
+    return vectorize(expr, syms)
 
 
 def rp_inverse(p: ArrayLike) -> NDArray[np.float64]:

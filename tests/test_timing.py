@@ -131,3 +131,12 @@ def test_bad_input_names_the_parameter(call, name):
     with pytest.raises(InvalidParameterError) as info:
         call()
     assert info.value.parameter == name
+
+
+def test_joint_path_is_continuous_where_the_segment_crosses_the_angle_pi():
+    res = solve_ex2(Ex2Data((np.radians(100), np.radians(260)), (0.5, 1.0), (np.radians(40), 1.5)), closed_form=False)
+    m = res.timing.sample(np.linspace(0, res.timing.T, 2001))
+    assert np.all(np.abs(np.diff(m.q[:, 0])) < 1e-2)  # no 2 pi jump
+    lo, hi = res.workspace.phi_min, res.workspace.phi_max
+    assert np.all((m.q[:, 0] >= lo - 1e-9) & (m.q[:, 0] <= hi + 1e-9))
+    assert np.allclose(res.arm.p(m.q[[0, -1]]), [res.segment.A, res.segment.B], atol=1e-9)
