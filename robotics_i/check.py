@@ -150,19 +150,14 @@ def computed_claims(res: Results) -> dict[str, bool]:
         "ex2.joint1_saturated": bool(e2.timing.saturated_fraction[0] == 1.0),
         "ex2.q2dot_feasible": bool(e2.max_abs_qdot[1] <= e2.timing.V[1]),
         "ex2.q2dot_max_at_ends": bool(max(q2dot[0], q2dot[-1]) >= q2dot.max() * (1 - 1e-9)),
-        "ex3.path_regular": e3.path_dist_z0 > 0 and _path_inside_shell(e3),
+        "ex3.path_regular": bool(
+            e3.path_dist_z0 > 0 and abs(a2 - a3) < e3.path_reach[0] and e3.path_reach[1] < a2 + a3
+        ),
         "ex3.ex_ez_zero": bool(np.abs(run.e[:, [0, 2]]).max() <= 1e-8 * max(scale, 1.0)),
         "ex3.no_overshoot": bool(np.all(np.diff(p_y) >= 0) and np.all(p_y <= pd_y)),
         "ex3.run_regular": bool(np.abs(run.det_J).min() > 1e-6 and run.dist_z0.min() > 0 and reach_margin > 0),
         "ex3.all_joints_move": all(e3.joints_move),
     }
-
-
-def _path_inside_shell(e3: Ex3Result) -> bool:
-    a2, a3 = e3.arm.values[:2]
-    s = np.linspace(0.0, e3.traj.profile.L, 2001)
-    r = np.linalg.norm(e3.traj.A + np.multiply.outer(s, e3.traj.direction), axis=1)
-    return bool(r.min() > abs(a2 - a3) and r.max() < a2 + a3)
 
 
 @dataclass(frozen=True)

@@ -27,7 +27,7 @@ from .timing import JointPath, MinTimeResult, RPClosedForm, min_time_velocity_li
 from .uncertainty import UncertaintyResult, encoder_resolution, worst_case_error
 from .workspace import AnnularSector, Segment, longest_segment
 
-__all__ = ["Ex1Result", "Ex2Result", "Ex3Result", "rp_line_path", "solve_ex1", "solve_ex2", "solve_ex3"]
+__all__ = ["Ex1Result", "Ex2Result", "Ex3Result", "path_reach", "rp_line_path", "solve_ex1", "solve_ex2", "solve_ex3"]
 
 
 # ------------------------------------------------------------------------ exercise 1
@@ -202,6 +202,9 @@ class Ex3Result:
         ``|e(deadline)| / |e(0)|`` from the simulation.
     path_dist_z0 : float
         Smallest distance of the *desired* path from the axis of joint 1 (m).
+    path_reach : tuple of float
+        Smallest and largest distance of the desired path from the shoulder (m); the reach boundaries,
+        where ``sin q3 = 0``, are ``|a2 - a3|`` and ``a2 + a3``.
     joints_move : tuple of bool
         Whether each joint moves during the task.
     joints_at_rest_at_start : tuple of bool
@@ -220,6 +223,7 @@ class Ex3Result:
     run: ClosedLoopRun
     e_ratio_at_deadline: float
     path_dist_z0: float
+    path_reach: tuple[float, float]
     joints_move: tuple[bool, ...]
     joints_at_rest_at_start: tuple[bool, ...]
 
@@ -232,8 +236,26 @@ def _segment_distance_to_z(A: NDArray[np.float64], B: NDArray[np.float64]) -> fl
     return float(np.hypot(*(a + t * d)))
 
 
-def _check_reachable(traj: CartesianTrajectory, a2: float, a3: float) -> None:
-    """The whole path must lie strictly inside the shell ``|a2 - a3| < |p| < a2 + a3``."""
+def path_reach(traj: CartesianTrajectory) -> tuple[float, float]:
+    """Smallest and largest distance of the straight path ``A -> B`` from the shoulder (the origin), exact.
+
+    The distance to a point is convex along a segment: largest at an end, smallest at the foot of the
+    perpendicular from the origin (or at an end when the foot falls outside).
+
+    Examples
+    --------
+    >>> from robotics_i.control import linear_trajectory
+    >>> [round(r, 4) for r in path_reach(linear_trajectory([0, -2, 0.5], [1, 0, 0.5], 0.5, 5.0))]
+    [1.0247, 2.0616]
+    """
+    d = traj.direction
+    t = float(np.clip(-(traj.A @ d), 0.0, traj.profile.L))
+    ends = (float(np.linalg.norm(traj.A)), float(np.linalg.norm(traj.B)))
+    return float(np.linalg.norm(traj.A + t * d)), max(ends)
+
+
+def _check_reachable(traj: CartesianTrajectory, a2: float, a3: float) -> tuple[float, float]:
+    """The whole path must lie strictly inside the shell ``|a2 - a3| < |p| < a2 + a3``; returns its reach."""
     lo, hi = abs(a2 - a3), a2 + a3
     for name, P in (("A", traj.A), ("B", traj.B)):
         r = float(np.linalg.norm(P))
@@ -241,10 +263,10 @@ def _check_reachable(traj: CartesianTrajectory, a2: float, a3: float) -> None:
             raise v.InvalidParameterError(
                 name, f"outside the workspace: needs {lo:g} < |{name}| < {hi:g} m, got {r:.4g}"
             )
-    d = traj.direction
-    t = float(np.clip(-(traj.A @ d), 0.0, traj.profile.L))
-    if not float(np.linalg.norm(traj.A + t * d)) > lo:
+    reach = path_reach(traj)
+    if not reach[0] > lo:
         raise v.InvalidParameterError("A, B", f"the path enters the inner hole |p| <= {lo:g} m of the workspace")
+    return reach
 
 
 def solve_ex3(data: Ex3Data = EX3, *, n_samples: int = 1001) -> Ex3Result:
@@ -263,7 +285,7 @@ def solve_ex3(data: Ex3Data = EX3, *, n_samples: int = 1001) -> Ex3Result:
     """
     arm = anthropomorphic_arm(data.a2, data.a3)
     traj = linear_trajectory(data.A, data.B, data.v_max, data.a_max)
-    _check_reachable(traj, data.a2, data.a3)
+    reach = _check_reachable(traj, data.a2, data.a3)
     q0 = v.vector(data.theta0, "theta0", 3)
     r = v.in_open_interval(data.deadline_fraction_of_T, "deadline_fraction_of_T", 0.0, 1.0)
     T = traj.profile.T
@@ -284,5 +306,5 @@ def solve_ex3(data: Ex3Data = EX3, *, n_samples: int = 1001) -> Ex3Result:
     rest0 = tuple(bool(abs(x) <= 1e-12 * max(scale, 1.0)) for x in run.qdot[0])
     return Ex3Result(
         data, arm, traj, q0, p0, e0, td, k_min, K, run, ratio,
-        _segment_distance_to_z(traj.A, traj.B), moves, rest0,
+        _segment_distance_to_z(traj.A, traj.B), reach, moves, rest0,
     )  # fmt: skip
