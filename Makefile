@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JB_FLAGS := -W -n --keep-going
 
-.PHONY: book test lint browser-deps bench lock clean
+.PHONY: book test lint browser-deps bench lab lock clean
 
 $(STAMP): requirements/lock.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -34,6 +34,11 @@ lint: $(STAMP)
 ## and the offline browser test of the freshly built book.
 test: $(STAMP) browser-deps lint book
 	ROBOTICS_I_STRICT=1 $(BIN)/python -m pytest -q
+
+## Open the chapters in JupyterLab (installs it into .venv from requirements/lab.txt).
+lab: $(STAMP)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements/lab.txt -c requirements/lock.txt
+	$(BIN)/jupyter lab book/
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
