@@ -71,6 +71,14 @@ _pulses = _integer(1)
 _seed = _integer(0)
 
 
+# the solvers name their parameters; the command line reports them under the option that set them
+_Q2 = "q2 range [r_min, r_max]"
+_OPTION = {
+    "q2_range": "--q2-range", _Q2: "--q2-range", f"{_Q2} (low end)": "--q2-range", f"{_Q2} (high end)": "--q2-range",
+    "A": "--A", "B": "--B", "A, B": "--A/--B",
+}  # fmt: skip
+
+
 def _fail(option: str, message: str) -> NoReturn:
     sys.stderr.write(f"robotics-i: error: argument {option}: {message}\n")
     raise SystemExit(2)
@@ -299,24 +307,11 @@ def _solve(args: argparse.Namespace) -> dict[str, Any] | str:
         lo, hi = args.q1_range_deg
         if not lo < hi or hi - lo > 360:
             _fail("--q1-range-deg", f"needs LO < HI and HI - LO <= 360, got {lo:g} {hi:g}")
-        r_lo, r_hi = args.q2_range
-        if not 0 < r_lo < r_hi:
-            _fail("--q2-range", f"needs 0 < LO < HI, got {r_lo:g} {r_hi:g}")
-        data2 = Ex2Data((lo * DEG, hi * DEG), (r_lo, r_hi), (args.v1_deg_s * DEG, args.v2))
+        data2 = Ex2Data((lo * DEG, hi * DEG), tuple(args.q2_range), (args.v1_deg_s * DEG, args.v2))
         res2 = solve_ex2(data2, closed_form=False)
         return ex2_dict(res2) if args.json else _ex2_text(res2)
-    A, B = np.array(args.A), np.array(args.B)
-    if np.array_equal(A, B):
-        _fail("--B", "must differ from --A")
-    a2, a3 = args.a2, args.a3
-    for name, P in (("--A", A), ("--B", B)):
-        if not abs(a2 - a3) < np.linalg.norm(P) < a2 + a3:
-            _fail(
-                name,
-                f"outside the workspace: needs {abs(a2 - a3):g} < |P| < {a2 + a3:g} m, got {np.linalg.norm(P):.4g}",
-            )
-    data3 = Ex3Data(a2, a3, tuple(A), tuple(B), args.v_max, args.a_max, tuple(x * DEG for x in args.theta0_deg),
-                    args.fraction, args.deadline_fraction_of_T)  # fmt: skip
+    data3 = Ex3Data(args.a2, args.a3, tuple(args.A), tuple(args.B), args.v_max, args.a_max,
+                    tuple(x * DEG for x in args.theta0_deg), args.fraction, args.deadline_fraction_of_T)  # fmt: skip
     res3 = solve_ex3(data3)
     return ex3_dict(res3) if args.json else _ex3_text(res3)
 
@@ -372,7 +367,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             f" ({exc}); choose another initial configuration or path\n"
         )
         return 2
-    except (InvalidParameterError, UnreachablePointError) as exc:
+    except InvalidParameterError as exc:  # the solvers' own checks, reported under the option's name
+        option = _OPTION.get(exc.parameter, exc.parameter)
+        sys.stderr.write(f"robotics-i: error: argument {option}: {str(exc)[len(exc.parameter) + 2 :]}\n")
+        return 2
+    except UnreachablePointError as exc:
         sys.stderr.write(f"robotics-i: error: {exc}\n")
         return 2
     print(json.dumps(out) if isinstance(out, dict) else out)
