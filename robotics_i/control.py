@@ -263,8 +263,8 @@ class ClosedLoopRun:
     dist_z0 : ndarray, shape (N,)
         Distance of the end effector from the axis of joint 1 (m).
     reach : ndarray, shape (N,)
-        Distance from the shoulder ``(0, 0, d1)`` (m); the reach boundaries
-        (where ``sin q3 = 0``) are ``|a2 - a3|`` and ``a2 + a3``.
+        Distance from the shoulder, the origin of frame 1 (m); for the anthropomorphic arm the
+        reach boundaries (where ``sin q3 = 0``) are ``|a2 - a3|`` and ``a2 + a3``.
     """
 
     t: NDArray[np.float64]
@@ -290,7 +290,7 @@ def _run(
         qdot = np.array([law(ti, qi) for ti, qi in zip(t, q, strict=True)])
     p = arm.p(q)
     pd = traj.p_d(t)
-    shoulder = np.array([0.0, 0.0, arm.values[2] if len(arm.values) > 2 else 0.0])
+    shoulder = arm.link_points(q[0])[1]  # origin of frame 1, fixed for a revolute first joint
     return ClosedLoopRun(
         t, q, qdot, p, pd, pd - p, arm.det_J(q), np.hypot(p[:, 0], p[:, 1]),
         np.linalg.norm(p - shoulder, axis=1),
@@ -305,6 +305,7 @@ def simulate(
     *,
     t_end: float | None = None,
     n_samples: int = 1001,
+    extra_times: ArrayLike = (),
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> ClosedLoopRun:
@@ -322,6 +323,8 @@ def simulate(
         End time (s); the nominal motion time by default.
     n_samples : int
         Number of equally spaced output samples.
+    extra_times : array_like
+        Further instants in ``[0, t_end]`` to sample as well (e.g. a deadline).
     rtol, atol : float
         Integrator tolerances.
 
@@ -345,7 +348,10 @@ def simulate(
     T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")
     n = v.positive_int(n_samples, "n_samples")
     law = kinematic_control_law(arm, traj, Km)
-    t_eval = np.linspace(0.0, T, max(n, 2))
+    extra = np.atleast_1d(v.samples(extra_times, "extra_times"))
+    if extra.ndim != 1 or np.any((extra < 0) | (extra > T)):
+        raise v.InvalidParameterError("extra_times", f"must be instants in [0, {T:.6g}] s")
+    t_eval = np.union1d(np.linspace(0.0, T, max(n, 2)), extra)
     sol = integrate.solve_ivp(law, (0.0, T), q_init, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
     if not sol.success:  # pragma: no cover - DOP853 on a smooth right-hand side
         raise RuntimeError(f"closed-loop integration failed: {sol.message}")

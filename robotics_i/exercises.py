@@ -295,10 +295,9 @@ def solve_ex3(data: Ex3Data = EX3, *, n_samples: int = 1001) -> Ex3Result:
     k_min = minimal_gains(e0, data.fraction, td)
     k_used = [k for k in k_min if k is not None] or list(minimal_gains([1.0], data.fraction, td))
     K = np.array([k_used[0] if k is None else k for k in k_min])
-    # sample exactly at the deadline as well
     n = max(v.positive_int(n_samples, "n_samples"), 3)
-    run = simulate(arm, traj, K, q0, n_samples=n)
-    e_td = simulate(arm, traj, K, q0, t_end=td, n_samples=2).e[-1]
+    run = simulate(arm, traj, K, q0, n_samples=n, extra_times=[td])  # sampled exactly at the deadline too
+    e_td = run.e[np.searchsorted(run.t, td)]
     n0 = float(np.linalg.norm(e0))
     ratio = float(np.linalg.norm(e_td) / n0) if n0 > 0 else 0.0
     scale = np.abs(run.qdot).max()

@@ -246,7 +246,7 @@ class Ex3Explorer(_Explorer):
         K = np.array([k_x, k_y, k_z])
         T = traj.profile.T
         deadline = EX3.deadline_fraction_of_T * T
-        run = simulate(arm, traj, K, EX3.theta0, n_samples=401)
+        run = simulate(arm, traj, K, EX3.theta0, n_samples=401, extra_times=[deadline])
         ratio, meets = _meets(run, deadline, EX3.fraction)
         try:
             run_d: ClosedLoopRun | None = simulate_discrete(arm, traj, K, EX3.theta0, Tc=Tc)

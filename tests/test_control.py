@@ -121,6 +121,7 @@ def test_control_law_at_a_singularity_raises():
         (lambda: linear_trajectory([0, 0, 0], [0, 0, 1], 0, 1), "v_max"),
         (lambda: simulate(ARM, TRAJ, [1, 1, 1], [0, 0]), "q0"),
         (lambda: simulate(ARM, TRAJ, [1, 1, 1], EX3.theta0, t_end=-1), "t_end"),
+        (lambda: simulate(ARM, TRAJ, [1, 1, 1], EX3.theta0, t_end=1.0, extra_times=[2.0]), "extra_times"),
         (lambda: simulate_discrete(ARM, TRAJ, [1, 1, 1], EX3.theta0, Tc=-1), "Tc"),
         (lambda: solve_ex3(Ex3Data(A=(0, -3, 0.5))), "A"),
         (lambda: solve_ex3(Ex3Data(B=(0.1, 0.1, 0.1))), "B"),
