@@ -13,6 +13,8 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .tolerances import MAGNITUDE
+
 
 class InvalidParameterError(ValueError):
     """A parameter is outside its allowed range.
@@ -36,6 +38,8 @@ def real(value: object, name: str) -> float:
         x = float(value)  # type: ignore[arg-type]
     except (TypeError, ValueError):
         raise InvalidParameterError(name, f"must be a real number, got {value!r}") from None
+    except OverflowError:
+        raise InvalidParameterError(name, "must be finite, got an integer too large for a float") from None
     if not math.isfinite(x):
         raise InvalidParameterError(name, f"must be finite, got {x!r}")
     return x
@@ -65,17 +69,47 @@ def in_open_interval(value: object, name: str, lo: float, hi: float) -> float:
     return x
 
 
-def positive_int(value: object, name: str) -> int:
-    """An integer >= 1 (floats with an integer value are accepted)."""
+def positive_int(value: object, name: str, maximum: int | None = None) -> int:
+    """An integer >= 1 (and <= ``maximum`` if given); floats with an integer value are accepted.
+
+    Python integers of any size are compared exactly, never converted to float first.
+    """
+    allowed = f"an integer from 1 to {maximum}" if maximum is not None else "an integer >= 1"
     if isinstance(value, bool):
-        raise InvalidParameterError(name, f"must be an integer >= 1, got {value!r}")
-    try:
-        x = float(value)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise InvalidParameterError(name, f"must be an integer >= 1, got {value!r}") from None
-    if not math.isfinite(x) or x != int(x) or x < 1:
-        raise InvalidParameterError(name, f"must be an integer >= 1, got {value!r}")
-    return int(x)
+        raise InvalidParameterError(name, f"must be {allowed}, got {value!r}")
+    if isinstance(value, int | np.integer):
+        n = int(value)
+    else:
+        try:
+            x = float(value)  # type: ignore[arg-type]
+        except (TypeError, ValueError, OverflowError):
+            raise InvalidParameterError(name, f"must be {allowed}, got {value!r}") from None
+        if not math.isfinite(x) or x != math.floor(x):
+            raise InvalidParameterError(name, f"must be {allowed}, got {value!r}")
+        n = int(x)
+    if n < 1 or (maximum is not None and n > maximum):
+        shown = repr(value) if len(repr(value)) <= 40 else f"a number of {len(str(n))} digits"
+        raise InvalidParameterError(name, f"must be {allowed}, got {shown}")
+    return n
+
+
+def magnitude(value: object, name: str, unit: str) -> float:
+    """A finite real number in the package's domain of magnitudes, :data:`~robotics_i.tolerances.MAGNITUDE`.
+
+    Examples
+    --------
+    >>> magnitude(0.5, "v_max", "m/s")
+    0.5
+    >>> magnitude(1e-300, "v_max", "m/s")
+    Traceback (most recent call last):
+    ...
+    robotics_i._validate.InvalidParameterError: v_max: must lie in [1e-100, 1e+100] m/s, got 1e-300
+    """
+    x = real(value, name)
+    lo, hi = MAGNITUDE
+    if not lo <= x <= hi:
+        raise InvalidParameterError(name, f"must lie in [{lo:g}, {hi:g}] {unit}, got {x!r}")
+    return x
 
 
 def interval(lo: object, hi: object, name: str, *, lower: float | None = None) -> tuple[float, float]:

@@ -15,6 +15,11 @@ meets a deadline, the discrete-time bound) are derived by sympy in
 :func:`error_dynamics_expressions`; the python-control models of the error
 dynamics come from :func:`error_system`.  python-control is imported only
 when that function is called (it takes about 2 s to import), scipy on the first simulation.
+
+The simulations integrate in normalised time ``tau = t / T`` (``T`` the nominal motion time), where
+the loop does not depend on how fast the task is run: running it ``c`` times slower gives the same joint
+path to rounding, so no decision taken on it (does a joint move? is a singularity met?) depends on the
+time scale.
 """
 
 from __future__ import annotations
@@ -22,23 +27,29 @@ from __future__ import annotations
 import functools
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
-from ._lambdify import vectorize
+from ._lambdify import compiled, formula
 from .kinematics import Arm, solve_regular
 from .timing import TrapezoidalProfile
+from .tolerances import ZERO_ERROR_REL
+
+if TYPE_CHECKING:
+    pass
 
 __all__ = [
     "CartesianTrajectory",
     "ClosedLoopRun",
+    "closed_loop_error",
     "error_dynamics_expressions",
     "error_system",
     "kinematic_control_law",
     "linear_trajectory",
+    "min_over_time",
     "minimal_gains",
     "simulate",
     "simulate_discrete",
@@ -46,7 +57,7 @@ __all__ = [
 
 
 @functools.cache
-def error_dynamics_expressions() -> dict[str, sp.Expr]:
+def error_dynamics_expressions() -> dict[str, Any]:
     """Symbolic error dynamics of one Cartesian axis and what follows from it.
 
     Returns
@@ -63,6 +74,8 @@ def error_dynamics_expressions() -> dict[str, sp.Expr]:
     >>> ed["e"], ed["k_min"]
     (e_0*exp(-k*t), -log(f)/t_d)
     """
+    import sympy as sp
+
     t = sp.Symbol("t", nonnegative=True)
     k, td, Tc = sp.symbols("k t_d T_c", positive=True)
     f = sp.Symbol("f", positive=True)
@@ -79,25 +92,21 @@ def error_dynamics_expressions() -> dict[str, sp.Expr]:
     }  # fmt: skip
 
 
-@functools.cache
-def _k_min_fn():  # type: ignore[no-untyped-def]
+@formula("error_dynamics.k_min")
+def _k_min_formula() -> tuple[Any, Any]:
     ed = error_dynamics_expressions()
-    return vectorize(ed["k_min"], (ed["f"], ed["t_d"]))
+    return ed["k_min"], (ed["f"], ed["t_d"])
 
 
-def minimal_gains(
-    e0: ArrayLike, fraction: float, deadline: float, *, zero_tol: float = 1e-12
-) -> tuple[float | None, ...]:
+def minimal_gains(e0: ArrayLike, fraction: float, deadline: float, scale: float) -> tuple[float | None, ...]:
     """Smallest gains with ``|e_i(t)| <= fraction |e_i(0)|`` for all ``t >= deadline``.
 
-    Each axis decays as ``e_i(0) exp(-k_i t)``, monotonically, so the bound
-    holds from the deadline on iff ``k_i >= -ln(fraction) / deadline``.  Meeting
-    it on every axis meets the norm requirement
-    ``|e(t)| <= fraction |e(0)|``; with one nonzero axis (as in the exam) or
-    equal gains it is also necessary.  An axis whose initial error is zero
-    stays at zero for any positive gain: its entry is None (an error below
-    ``zero_tol`` metres counts as zero, so rounding in ``f(q0)`` does not
-    make an axis constrained).
+    Each axis decays as ``e_i(0) exp(-k_i t)``, monotonically, so the bound holds from the deadline on
+    iff ``k_i >= -ln(fraction) / deadline``.  Meeting it on every axis meets the norm requirement
+    ``|e(t)| <= fraction |e(0)|``; with one nonzero axis (as in the exam) or equal gains it is also
+    necessary.  An axis whose initial error is zero stays at zero for any positive gain: its entry is
+    None.  An error of at most :data:`~robotics_i.tolerances.ZERO_ERROR_REL` times ``scale`` (the arm's
+    size) counts as zero, so rounding in ``f(q0)`` does not make an axis constrained.
 
     Parameters
     ----------
@@ -107,8 +116,8 @@ def minimal_gains(
         In (0, 1).
     deadline : float
         Time (s) from which the bound must hold, > 0.
-    zero_tol : float
-        Errors with ``|e_i(0)| <= zero_tol`` (m) count as zero, >= 0.
+    scale : float
+        Length scale of the arm (m), > 0.
 
     Returns
     -------
@@ -116,7 +125,7 @@ def minimal_gains(
 
     Examples
     --------
-    >>> [None if k is None else round(k, 4) for k in minimal_gains([0, 0.366, 0], 0.05, 1.1430)]
+    >>> [None if k is None else round(k, 4) for k in minimal_gains([0, 0.366, 0], 0.05, 1.1430, 2.5)]
     [None, 2.6209, None]
     """
     e = np.atleast_1d(v.samples(e0, "e0"))
@@ -124,16 +133,20 @@ def minimal_gains(
         raise v.InvalidParameterError("e0", f"must be a vector, got shape {e.shape}")
     f = v.in_open_interval(fraction, "fraction", 0.0, 1.0)
     td = v.positive(deadline, "deadline")
-    tol = v.nonnegative(zero_tol, "zero_tol")
-    k = float(_k_min_fn()(f, td))
+    tol = ZERO_ERROR_REL * v.positive(scale, "scale")
+    with np.errstate(over="ignore", divide="ignore"):
+        k = float(compiled("error_dynamics.k_min")(f, td))
+    if not np.isfinite(k):
+        raise v.InvalidParameterError("deadline", f"is too short for a finite gain, got {td!r} s")
     return tuple(None if abs(ei) <= tol else k for ei in e)
 
 
 def error_system(K: ArrayLike, Tc: float | None = None):  # type: ignore[no-untyped-def]
     """The error dynamics as a python-control state-space model (state = output = ``e``).
 
-    Continuous time ``e_dot = -K e`` when ``Tc`` is None; otherwise the
-    sampled implementation ``e[k+1] = (I - Tc K) e[k]`` with ``dt = Tc``.
+    Continuous time ``e_dot = -K e`` when ``Tc`` is None; otherwise the sampled implementation
+    ``e[k+1] = (I - Tc K) e[k]`` with ``dt = Tc``, which is python-control's forward-Euler
+    discretisation of the continuous model (``control.sample_system(..., method="euler")``).
 
     Parameters
     ----------
@@ -156,12 +169,10 @@ def error_system(K: ArrayLike, Tc: float | None = None):  # type: ignore[no-unty
 
     Km = _gain_matrix(K)
     m = Km.shape[0]
-    B = np.zeros((m, 1))
-    D = np.zeros((m, 1))
+    sys = ct.ss(-Km, np.zeros((m, 1)), np.eye(m), np.zeros((m, 1)))
     if Tc is None:
-        return ct.ss(-Km, B, np.eye(m), D)
-    T = v.positive(Tc, "Tc")
-    return ct.ss(np.eye(m) - T * Km, B, np.eye(m), D, dt=T)
+        return sys
+    return ct.sample_system(sys, v.positive(Tc, "Tc"), method="euler")
 
 
 def _gain_matrix(K: ArrayLike) -> NDArray[np.float64]:
@@ -263,8 +274,8 @@ class ClosedLoopRun:
     dist_z0 : ndarray, shape (N,)
         Distance of the end effector from the axis of joint 1 (m).
     reach : ndarray, shape (N,)
-        Distance from the shoulder, the origin of frame 1 (m); for the anthropomorphic arm the
-        reach boundaries (where ``sin q3 = 0``) are ``|a2 - a3|`` and ``a2 + a3``.
+        Distance from the shoulder (:meth:`robotics_i.kinematics.Arm.shoulder`) (m); for the
+        anthropomorphic arm the reach boundaries (where ``sin q3 = 0``) are ``|a2 - a3|`` and ``a2 + a3``.
     """
 
     t: NDArray[np.float64]
@@ -290,10 +301,9 @@ def _run(
         qdot = np.array([law(ti, qi) for ti, qi in zip(t, q, strict=True)])
     p = arm.p(q)
     pd = traj.p_d(t)
-    shoulder = arm.link_points(q[0])[1]  # origin of frame 1, fixed for a revolute first joint
     return ClosedLoopRun(
         t, q, qdot, p, pd, pd - p, arm.det_J(q), np.hypot(p[:, 0], p[:, 1]),
-        np.linalg.norm(p - shoulder, axis=1),
+        np.linalg.norm(p - arm.shoulder(), axis=1),
     )  # fmt: skip
 
 
@@ -309,7 +319,12 @@ def simulate(
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> ClosedLoopRun:
-    """Continuous-time closed loop of the nonlinear arm (``scipy.integrate.solve_ivp``, DOP853).
+    """Continuous-time closed loop of the nonlinear arm (``scipy.integrate.solve_ivp``, LSODA).
+
+    The loop is integrated in normalised time ``tau = t / T`` (``T`` the nominal motion time), where
+    ``dq/dtau = T qdot``: the same problem run faster or slower gives the same joint path.  LSODA
+    switches to an implicit method when the gains make the loop stiff (``K T`` large: a tight
+    requirement), given the dominant part ``-T J^-1 K J`` of the Jacobian of the right-hand side.
 
     Parameters
     ----------
@@ -326,7 +341,7 @@ def simulate(
     extra_times : array_like
         Further instants in ``[0, t_end]`` to sample as well (e.g. a deadline).
     rtol, atol : float
-        Integrator tolerances.
+        Integrator tolerances (``atol`` in rad).
 
     Returns
     -------
@@ -345,17 +360,33 @@ def simulate(
 
     Km = _gain_matrix(K)
     q_init = v.vector(q0, "q0", arm.model.n)
-    T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")
+    T_nom = traj.profile.T
+    T = T_nom if t_end is None else v.positive(t_end, "t_end")
     n = v.positive_int(n_samples, "n_samples")
     law = kinematic_control_law(arm, traj, Km)
     extra = np.atleast_1d(v.samples(extra_times, "extra_times"))
     if extra.ndim != 1 or np.any((extra < 0) | (extra > T)):
         raise v.InvalidParameterError("extra_times", f"must be instants in [0, {T:.6g}] s")
-    t_eval = np.union1d(np.linspace(0.0, T, max(n, 2)), extra)
-    sol = integrate.solve_ivp(law, (0.0, T), q_init, method="DOP853", t_eval=t_eval, rtol=rtol, atol=atol)
-    if not sol.success:  # pragma: no cover - DOP853 on a smooth right-hand side
+    tau_end = T / T_nom
+    tau_eval = np.unique(np.minimum(np.union1d(np.linspace(0.0, tau_end, max(n, 2)), extra / T_nom), tau_end))
+
+    pJ = arm.point_kinematics()
+
+    def rhs(tau: float, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        return T_nom * law(tau * T_nom, q)
+
+    def jac(tau: float, q: NDArray[np.float64]) -> NDArray[np.float64]:
+        J = pJ(q)[1]
+        return -T_nom * np.linalg.solve(J, Km @ J)
+
+    sol = integrate.solve_ivp(rhs, (0.0, tau_end), q_init, method="LSODA", t_eval=tau_eval, rtol=rtol, atol=atol,
+                              jac=jac)  # fmt: skip
+    if not sol.success:  # pragma: no cover - a smooth right-hand side away from singularities
         raise RuntimeError(f"closed-loop integration failed: {sol.message}")
-    return _run(arm, law, traj, sol.t, sol.y.T)
+    t = sol.t * T_nom
+    for te in extra:  # the requested instants exactly, not their image through tau
+        t[np.argmin(np.abs(t - te))] = te
+    return _run(arm, law, traj, t, sol.y.T)
 
 
 def simulate_discrete(
@@ -374,7 +405,7 @@ def simulate_discrete(
     arm, traj, K, q0
         As in :func:`simulate`.
     Tc : float
-        Sample time (s), > 0.
+        Sample time (s), > 0, at most the end time.
     t_end : float, optional
         End time (s); the nominal motion time by default.
 
@@ -397,6 +428,8 @@ def simulate_discrete(
     dt = v.positive(Tc, "Tc")
     T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")
     N = round(T / dt)
+    if not 1 <= N <= 10_000_000:
+        raise v.InvalidParameterError("Tc", f"must give between 1 and 1e7 samples over {T:.6g} s, got {T / dt:.3g}")
     t = np.arange(N + 1) * dt
     law = kinematic_control_law(arm, traj, Km)
     qs = np.empty((N + 1, arm.model.n))
@@ -407,3 +440,51 @@ def simulate_discrete(
         if k < N:
             qs[k + 1] = qs[k] + dt * qdots[k]
     return _run(arm, law, traj, t, qs, qdots)
+
+
+def closed_loop_error(K: ArrayLike, e0: ArrayLike, t: ArrayLike) -> NDArray[np.float64]:
+    """The exact error of the continuous law, ``e(t) = exp(-K t) e0``, shape ``(N, m)``.
+
+    It holds as long as the arm meets no singularity (the law is then exactly ``e_dot = -K e``); with
+    it the end effector's path ``p(t) = p_d(t) - e(t)`` is known in closed form.
+
+    Examples
+    --------
+    >>> closed_loop_error([1.0, 2.0], [1.0, 1.0], [0.0, np.log(2.0)]).round(12).tolist()
+    [[1.0, 1.0], [0.5, 0.25]]
+    """
+    Km = _gain_matrix(K)
+    e = v.vector(e0, "e0", Km.shape[0])
+    ta = np.atleast_1d(v.samples(t, "t"))
+    lam, W = np.linalg.eigh(0.5 * (Km + Km.T))
+    return (np.exp(-np.outer(ta, lam)) * (W.T @ e)) @ W.T
+
+
+def min_over_time(f: Callable[[NDArray[np.float64]], NDArray[np.float64]], T: float,
+                  lipschitz: Callable[[NDArray[np.float64]], NDArray[np.float64]], *, floor: float,
+                  extra: ArrayLike = (), n_grid: int = 2001) -> float:  # fmt: skip
+    """The minimum of ``f`` over ``[0, T]``, certified down to ``floor``.
+
+    ``f`` is sampled on a grid (``n_grid`` equal steps and the instants ``extra``); with
+    ``|f'| <= lipschitz(t_k)`` on the step starting at ``t_k`` (a non-increasing bound), no value on a
+    step can be below the smaller of its ends by more than ``lipschitz(t_k) * step / 2``.  Every step
+    where that bound reaches below ``floor`` is searched exactly (bounded Brent), so the answer is the
+    true minimum whenever it is below ``floor``, and an upper bound of it at least ``floor`` otherwise.
+
+    Examples
+    --------
+    >>> round(min_over_time(lambda t: (t - 0.123456) ** 2, 1.0, lambda t: 2.0 + 0 * t, floor=1e-3), 12)
+    0.0
+    """
+    from scipy import optimize
+
+    ex = np.atleast_1d(np.asarray(extra, dtype=float))
+    t = np.unique(np.concatenate([np.linspace(0.0, T, n_grid), ex[(ex > 0) & (ex < T)]]))
+    y = f(t)
+    best = float(y.min())
+    low = np.minimum(y[:-1], y[1:]) - 0.5 * lipschitz(t[:-1]) * np.diff(t)
+    for k in np.flatnonzero(low < floor):
+        r = optimize.minimize_scalar(lambda x: float(f(np.array([x]))[0]), bounds=(t[k], t[k + 1]), method="bounded",
+                                     options={"xatol": 1e-14 * max(T, 1e-300)})  # fmt: skip
+        best = min(best, float(r.fun))
+    return best

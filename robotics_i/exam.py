@@ -1,14 +1,13 @@
 """The exam of 9 January 2015: its data and every value and claim its solution states.
 
-Source: Robotics I, written exam of 9 January 2015, text and solutions
-(``shared/exam/robotics1_exam_2015-01-09.md`` in the project's shared folder).
+Source: Robotics I, written exam of 9 January 2015, text with solutions.
 
 Data are stored in SI units and radians (angles given in degrees by the exam
 are converted here, once).  Stated values are stored *as printed* (value,
-unit, number of decimals) together with the factor that converts the
-package's SI result to the printed unit; :mod:`robotics_i.check` compares
-them with the computation at half a unit of the last printed digit, and with
-the exact value where the exam gives one.
+unit, number of decimals) and name the quantity of the exercise's table
+(:mod:`robotics_i.quantities`) they are a value of; :mod:`robotics_i.check`
+compares them with the computation at half a unit of the last printed digit,
+and with the exact value where the exam gives one.
 """
 
 from __future__ import annotations
@@ -136,29 +135,23 @@ class StatedValue:
     Attributes
     ----------
     key : str
-        Identifier, e.g. ``"ex1.max_norm"``; :mod:`robotics_i.check` maps it
-        to the computed quantity.
-    label : str
-        What it is, in words.
+        ``"exercise.quantity"`` or ``"exercise.quantity.component"``: the quantity in the exercise's table
+        (:mod:`robotics_i.quantities`), e.g. ``"ex1.max_norm_mm"`` or ``"ex1.p_hat.x"``.
     value : float
         As printed.
     unit : str
-        Printed unit (``""`` when dimensionless).
+        Printed unit; it must be the unit the table shows the quantity in (checked), so that the
+        conversion from SI lives in the table only.
     decimals : int
         Printed decimals; the tolerance is ``0.5 * 10**-decimals``.
-    si_factor : float
-        Multiplies the package's SI value to give the printed unit.
     exact : str or None
-        Exact value (sympy syntax, printed unit) where the exam gives or
-        implies one.
+        Exact value (sympy syntax, printed unit) where the exam gives or implies one.
     """
 
     key: str
-    label: str
     value: float
     unit: str
     decimals: int
-    si_factor: float = 1.0
     exact: str | None = None
 
     @property
@@ -173,73 +166,69 @@ class StatedValue:
 
 @dataclass(frozen=True)
 class StatedClaim:
-    """A yes/no statement of the exam's solution, e.g. "no singularity is met"."""
+    """A yes/no statement of the exam's solution, e.g. "no singularity is met", as a flag of a table."""
 
     key: str
-    label: str
     value: bool
 
 
-_MM = 1e3
-_RAD2DEG = 180.0 / math.pi
-
 STATED: tuple[StatedValue, ...] = (
     # exercise 1
-    StatedValue("ex1.p_hat.x", "nominal position p_hat, x", 0.2895, "m", 4),
-    StatedValue("ex1.p_hat.y", "nominal position p_hat, y", 0.0562, "m", 4),
-    StatedValue("ex1.dtheta.1", "joint 1 resolution", 0.0008, "rad", 4, exact="2*pi/8192"),
-    StatedValue("ex1.dtheta.2", "joint 2 resolution", 0.0015, "rad", 4, exact="2*pi/4096"),
-    StatedValue("ex1.J.11", "J(theta_hat), row 1 col 1", -0.0562, "m", 4),
-    StatedValue("ex1.J.12", "J(theta_hat), row 1 col 2", 0.0493, "m", 4),
-    StatedValue("ex1.J.21", "J(theta_hat), row 2 col 1", 0.2895, "m", 4),
-    StatedValue("ex1.J.22", "J(theta_hat), row 2 col 2", 0.1840, "m", 4),
-    StatedValue("ex1.dp1.x", "dp_1 (signs + +), x", 0.0325, "mm", 4, _MM),
-    StatedValue("ex1.dp1.y", "dp_1 (signs + +), y", 0.5043, "mm", 4, _MM),
-    StatedValue("ex1.dp2.x", "dp_2 (signs + -), x", -0.1187, "mm", 4, _MM),
-    StatedValue("ex1.dp2.y", "dp_2 (signs + -), y", -0.0602, "mm", 4, _MM),
-    StatedValue("ex1.norm1", "|dp_1|", 0.5054, "mm", 4, _MM),
-    StatedValue("ex1.norm2", "|dp_2|", 0.1331, "mm", 4, _MM),
-    StatedValue("ex1.max_norm", "max |dp| (worst case)", 0.5054, "mm", 4, _MM),
+    StatedValue("ex1.p_hat.x", 0.2895, "m", 4),
+    StatedValue("ex1.p_hat.y", 0.0562, "m", 4),
+    StatedValue("ex1.dtheta.1", 0.0008, "rad", 4, exact="2*pi/8192"),
+    StatedValue("ex1.dtheta.2", 0.0015, "rad", 4, exact="2*pi/4096"),
+    StatedValue("ex1.J.11", -0.0562, "m", 4),
+    StatedValue("ex1.J.12", 0.0493, "m", 4),
+    StatedValue("ex1.J.21", 0.2895, "m", 4),
+    StatedValue("ex1.J.22", 0.1840, "m", 4),
+    StatedValue("ex1.dp_same_signs_mm.x", 0.0325, "mm", 4),
+    StatedValue("ex1.dp_same_signs_mm.y", 0.5043, "mm", 4),
+    StatedValue("ex1.dp_opposite_signs_mm.x", -0.1187, "mm", 4),
+    StatedValue("ex1.dp_opposite_signs_mm.y", -0.0602, "mm", 4),
+    StatedValue("ex1.norm_same_signs_mm", 0.5054, "mm", 4),
+    StatedValue("ex1.norm_opposite_signs_mm", 0.1331, "mm", 4),
+    StatedValue("ex1.max_norm_mm", 0.5054, "mm", 4),
     # exercise 2
-    StatedValue("ex2.A.x", "segment start A, x", 1.0, "m", 0, exact="1"),
-    StatedValue("ex2.A.y", "segment start A, y", 0.0, "m", 0, exact="0"),
-    StatedValue("ex2.B.x", "segment end B, x", -0.5, "m", 1, exact="-1/2"),
-    StatedValue("ex2.B.y", "segment end B, y", 0.8660, "m", 4, exact="sqrt(3)/2"),
-    StatedValue("ex2.L", "longest segment length L", 1.7321, "m", 4, exact="sqrt(3)"),
-    StatedValue("ex2.qA.1", "q_A, joint 1", 0.0, "deg", 0, _RAD2DEG, exact="0"),
-    StatedValue("ex2.qA.2", "q_A, joint 2", 1.0, "m", 0, exact="1"),
-    StatedValue("ex2.qE.1", "q_E (tangent point), joint 1", 60.0, "deg", 0, _RAD2DEG, exact="60"),
-    StatedValue("ex2.qE.2", "q_E (tangent point), joint 2", 0.5, "m", 1, exact="1/2"),
-    StatedValue("ex2.qB.1", "q_B, joint 1", 120.0, "deg", 0, _RAD2DEG, exact="120"),
-    StatedValue("ex2.qB.2", "q_B, joint 2", 1.0, "m", 0, exact="1"),
-    StatedValue("ex2.T", "minimum motion time T", 3.0, "s", 0, exact="3"),
-    StatedValue("ex2.min_speed", "minimum path speed (at E), |E| V1", 0.35, "m/s", 2, exact="pi/9"),
+    StatedValue("ex2.A.x", 1.0, "m", 0, exact="1"),
+    StatedValue("ex2.A.y", 0.0, "m", 0, exact="0"),
+    StatedValue("ex2.B.x", -0.5, "m", 1, exact="-1/2"),
+    StatedValue("ex2.B.y", 0.8660, "m", 4, exact="sqrt(3)/2"),
+    StatedValue("ex2.L", 1.7321, "m", 4, exact="sqrt(3)"),
+    StatedValue("ex2.q_A.1", 0.0, "deg", 0, exact="0"),
+    StatedValue("ex2.q_A.2", 1.0, "m", 0, exact="1"),
+    StatedValue("ex2.q_E.1", 60.0, "deg", 0, exact="60"),
+    StatedValue("ex2.q_E.2", 0.5, "m", 1, exact="1/2"),
+    StatedValue("ex2.q_B.1", 120.0, "deg", 0, exact="120"),
+    StatedValue("ex2.q_B.2", 1.0, "m", 0, exact="1"),
+    StatedValue("ex2.T", 3.0, "s", 0, exact="3"),
+    StatedValue("ex2.min_path_speed", 0.35, "m/s", 2, exact="pi/9"),
     # exercise 3
-    StatedValue("ex3.L", "path length L", 2.2361, "m", 4, exact="sqrt(5)"),
-    StatedValue("ex3.L_min_cruise", "v_max^2 / a_max", 0.05, "m", 2, exact="1/20"),
-    StatedValue("ex3.T", "nominal motion time T", 4.5721, "s", 4, exact="2*sqrt(5) + 1/10"),
-    StatedValue("ex3.T_s", "blend time of s(t)", 0.1, "s", 1, exact="1/10"),
-    StatedValue("ex3.path_dist_z0", "min distance of the path from z0", 0.89, "m", 2, exact="2/sqrt(5)"),
-    StatedValue("ex3.p0.x", "p(0), x", 0.0, "m", 4, exact="0"),
-    StatedValue("ex3.p0.y", "p(0), y", -2.3660, "m", 4, exact="-3/2 - sqrt(3)/2"),
-    StatedValue("ex3.p0.z", "p(0), z", 0.5, "m", 1, exact="1/2"),
-    StatedValue("ex3.e0.x", "e(0), x", 0.0, "m", 0, exact="0"),
-    StatedValue("ex3.e0.y", "e(0), y", 0.3660, "m", 4, exact="sqrt(3)/2 - 1/2"),
-    StatedValue("ex3.e0.z", "e(0), z", 0.0, "m", 0, exact="0"),
-    StatedValue("ex3.deadline", "deadline T/4", 1.1430, "s", 4),
-    StatedValue("ex3.k_y", "smallest gain k_y", 2.6209, "1/s", 4),
-    StatedValue("ex3.five_tau", "5 time constants, 5/k_y", 1.9, "s", 1),
+    StatedValue("ex3.L", 2.2361, "m", 4, exact="sqrt(5)"),
+    StatedValue("ex3.L_min_cruise", 0.05, "m", 2, exact="1/20"),
+    StatedValue("ex3.T", 4.5721, "s", 4, exact="2*sqrt(5) + 1/10"),
+    StatedValue("ex3.T_s", 0.1, "s", 1, exact="1/10"),
+    StatedValue("ex3.path_min_dist_z0", 0.89, "m", 2, exact="2/sqrt(5)"),
+    StatedValue("ex3.p0.x", 0.0, "m", 4, exact="0"),
+    StatedValue("ex3.p0.y", -2.3660, "m", 4, exact="-3/2 - sqrt(3)/2"),
+    StatedValue("ex3.p0.z", 0.5, "m", 1, exact="1/2"),
+    StatedValue("ex3.e0.x", 0.0, "m", 0, exact="0"),
+    StatedValue("ex3.e0.y", 0.3660, "m", 4, exact="sqrt(3)/2 - 1/2"),
+    StatedValue("ex3.e0.z", 0.0, "m", 0, exact="0"),
+    StatedValue("ex3.deadline", 1.1430, "s", 4),
+    StatedValue("ex3.k_min.y", 2.6209, "1/s", 4),
+    StatedValue("ex3.five_tau", 1.9, "s", 1),
 )
 
 STATED_CLAIMS: tuple[StatedClaim, ...] = (
-    StatedClaim("ex1.worst_same_signs", "the worst corner has equal signs", True),
-    StatedClaim("ex2.AB_tangent", "A-B touches the inner boundary (at E)", True),
-    StatedClaim("ex2.joint1_saturated", "joint 1 is at its limit along the whole path", True),
-    StatedClaim("ex2.q2dot_feasible", "|q2dot| <= V2 along the whole motion", True),
-    StatedClaim("ex2.q2dot_max_at_ends", "|q2dot| is largest at A and B", True),
-    StatedClaim("ex3.path_regular", "the nominal path meets no singularity", True),
-    StatedClaim("ex3.ex_ez_zero", "e_x and e_z stay zero", True),
-    StatedClaim("ex3.no_overshoot", "p_y approaches p_d,y without overshoot", True),
-    StatedClaim("ex3.run_regular", "the controlled motion meets no singularity", True),
-    StatedClaim("ex3.all_joints_move", "all joints move during the task", True),
+    StatedClaim("ex1.worst_same_signs", True),
+    StatedClaim("ex2.touches_inner_circle", True),
+    StatedClaim("ex2.joint1_saturated_whole_path", True),
+    StatedClaim("ex2.q2dot_within_limit", True),
+    StatedClaim("ex2.q2dot_max_at_an_end", True),
+    StatedClaim("ex3.error_stays_zero.x", True),
+    StatedClaim("ex3.error_stays_zero.z", True),
+    StatedClaim("ex3.error_keeps_sign.y", True),
+    StatedClaim("ex3.meets_singularity", False),
+    StatedClaim("ex3.all_joints_move", True),
 )

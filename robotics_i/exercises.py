@@ -1,33 +1,48 @@
 """The three exercises, composed from the concept modules.
 
-Each ``solve_exN`` takes data of the exam's kind (default: the exam's own,
-from :mod:`robotics_i.exam`) and returns a frozen result with everything the
-exercise asks for.  They are general: any data of the same kind works.
+Each ``solve_exN`` takes data of the exam's kind (default: the exam's own, from :mod:`robotics_i.exam`)
+and returns a frozen result with everything the exercise asks for, the yes/no answers included, each
+computed once here with the named tolerances of :mod:`robotics_i.tolerances`.  Any data of the same kind
+gives an answer or a clear refusal: an :class:`~robotics_i._validate.InvalidParameterError` (or a
+:class:`~robotics_i.kinematics.SingularConfigurationError`) naming the datum that causes it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, replace
 
 import numpy as np
-import sympy as sp
 from numpy.typing import NDArray
 
 from . import _validate as v
 from .control import (
     CartesianTrajectory,
     ClosedLoopRun,
+    closed_loop_error,
     linear_trajectory,
+    min_over_time,
     minimal_gains,
     simulate,
+    simulate_discrete,
 )
 from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
-from .kinematics import Arm, anthropomorphic_arm, planar_2r_arm, planar_rp_arm, rp_inverse_expression
-from .timing import JointPath, MinTimeResult, RPClosedForm, min_time_velocity_limited, rp_saturated_closed_form
-from .uncertainty import UncertaintyResult, encoder_resolution, worst_case_error
+from .kinematics import Arm, SingularConfigurationError, anthropomorphic_arm, is_singular, planar_2r_arm, planar_rp_arm
+from .timing import JointPath, MinTimeResult, RPClosedForm, rp_line_min_time, rp_saturated_closed_form
+from .tolerances import MAX_STIFFNESS, MOTION_REL, REST_REL, SHARE_TOL, SINGULAR_REL, ZERO_ERROR_REL
+from .uncertainty import Corner, UncertaintyResult, encoder_resolution, worst_case_error
 from .workspace import AnnularSector, Segment, longest_segment
 
-__all__ = ["Ex1Result", "Ex2Result", "Ex3Result", "path_reach", "rp_line_path", "solve_ex1", "solve_ex2", "solve_ex3"]
+__all__ = [
+    "Ex1Result",
+    "Ex2Result",
+    "Ex3Result",
+    "Regularity",
+    "path_reach",
+    "solve_ex1",
+    "solve_ex2",
+    "solve_ex3",
+]
 
 
 # ------------------------------------------------------------------------ exercise 1
@@ -35,11 +50,29 @@ __all__ = ["Ex1Result", "Ex2Result", "Ex3Result", "path_reach", "rp_line_path", 
 
 @dataclass(frozen=True)
 class Ex1Result:
-    """Exercise 1 solved: the arm and the worst-case uncertainty at ``theta_hat``."""
+    """Exercise 1 solved: the arm and the worst-case uncertainty at ``theta_hat``.
+
+    Attributes
+    ----------
+    data : Ex1Data
+    arm : Arm
+    uncertainty : UncertaintyResult
+    worst_same_signs : bool
+        Whether the worst corner of the joint box has all its errors of one sign.
+    relative_det_J : float
+        ``|det J(theta_hat)|`` over the product of the column norms: 1 for orthogonal columns, 0 at a
+        singular configuration.
+    """
 
     data: Ex1Data
     arm: Arm
     uncertainty: UncertaintyResult
+    worst_same_signs: bool
+    relative_det_J: float
+
+    def corner(self, signs: tuple[int, ...]) -> Corner:
+        """The corner of the joint box with the given signs, e.g. ``(1, -1)``."""
+        return next(c for c in self.uncertainty.corners if c.signs == tuple(signs))
 
 
 def solve_ex1(data: Ex1Data = EX1) -> Ex1Result:
@@ -51,34 +84,15 @@ def solve_ex1(data: Ex1Data = EX1) -> Ex1Result:
     0.5054
     """
     arm = planar_2r_arm(data.l1, data.l2)
+    q = v.vector(data.theta_hat, "theta_hat", 2)
     r = encoder_resolution(data.pulses, data.quadrature)
-    return Ex1Result(data, arm, worst_case_error(arm, data.theta_hat, r))
+    u = worst_case_error(arm, q, r)
+    J = u.J
+    rel = abs(float(np.linalg.det(J))) / max(float(np.prod(np.linalg.norm(J, axis=0))), np.finfo(float).tiny)
+    return Ex1Result(data, arm, u, len(set(u.worst.signs)) == 1, rel)
 
 
 # ------------------------------------------------------------------------ exercise 2
-
-
-def rp_line_path(A: NDArray[np.float64], B: NDArray[np.float64], q1_A: float) -> JointPath:
-    """The RP robot's joint path along the segment ``A -> B``, by arc length ``s``.
-
-    The symbolic inverse kinematics (:func:`~robotics_i.kinematics.rp_inverse_expression`) is applied
-    to ``p(s)`` seen from a frame turned by ``q1_A`` (the angle of ``A`` in the joint range), so that
-    ``q1(s)`` is continuous from ``q1_A`` even where the path crosses the angle ``pi``.
-
-    Examples
-    --------
-    >>> path = rp_line_path(np.array([1.0, 0.0]), np.array([0.0, 1.0]), 0.0)
-    >>> path.q_of(np.sqrt(2)).round(6).tolist()
-    [1.570796, 1.0]
-    """
-    s = sp.Symbol("s", real=True)
-    L = float(np.hypot(*(B - A)))
-    u = (B - A) / L
-    px, py = A[0] + u[0] * s, A[1] + u[1] * s
-    c, sn = np.cos(q1_A), np.sin(q1_A)
-    (x, y), ik = rp_inverse_expression()
-    q = ik.subs({x: c * px + sn * py, y: -sn * px + c * py}, simultaneous=True)
-    return JointPath(s, sp.ImmutableMatrix([q1_A + q[0], q[1]]), L)
 
 
 @dataclass(frozen=True)
@@ -90,20 +104,29 @@ class Ex2Result:
     workspace : AnnularSector
     segment : Segment
         The longest straight path ``A -> B``.
+    path : JointPath
+        The joint path along it, parametrised by the distance from the point nearest to the base.
     q_A, q_E, q_B : ndarray
-        Joint coordinates at ``A``, at the touch point ``E`` (or the midpoint
-        when the segment does not touch the inner circle) and at ``B``.
+        Joint coordinates at ``A``, at the touch point ``E`` (or the midpoint when the segment does
+        not touch the inner circle) and at ``B``.
     timing : MinTimeResult
-        Minimum-time motion under the velocity limits.
+        Minimum-time motion under the velocity limits (closed form).
     max_abs_qdot : ndarray
         Largest ``|qdot_i|`` along the motion.
     min_path_speed : float
-        Smallest ``sdot`` (m/s).
+        Smallest path speed ``sdot`` (m/s).
+    limiting_joints : tuple of int
+        The joints (0-based) saturated during more than :data:`~robotics_i.tolerances.SHARE_TOL` of
+        the motion time: the ones that limit the speed.
+    joint1_saturated_whole_path : bool
+        Joint 1 limits the speed along the whole path (the others on at most ``SHARE_TOL`` of it).
+    q2dot_max_at_an_end : bool
+        ``|q2dot|`` is largest at ``A`` or at ``B``.
     closed_form : RPClosedForm or None
-        When joint 1 is saturated along the whole path.
+        The exam's closed forms, when joint 1 is saturated along the whole path and they were asked for.
     closed_form_deviation : float or None
-        Largest difference between the closed forms and the numeric timing
-        over ``q2``, ``s`` (m) and their rates (m/s).
+        Largest difference between the closed forms and the timing over ``q2``, ``s`` (m) and their
+        rates (m/s).
     """
 
     data: Ex2Data
@@ -117,66 +140,122 @@ class Ex2Result:
     timing: MinTimeResult
     max_abs_qdot: NDArray[np.float64]
     min_path_speed: float
+    limiting_joints: tuple[int, ...]
+    joint1_saturated_whole_path: bool
+    q2dot_max_at_an_end: bool
     closed_form: RPClosedForm | None
     closed_form_deviation: float | None
+
+    @property
+    def s_E(self) -> float:
+        """Arc length from ``A`` to ``E`` (m)."""
+        return float(-self.path.lo) if self.segment.touch is not None else 0.5 * self.path.L
+
+
+def _ex2_checked(data: Ex2Data) -> tuple[AnnularSector, NDArray[np.float64]]:
+    lo, hi = data.q2_range
+    lo = v.magnitude(lo, "q2_range", "m")
+    hi = v.magnitude(hi, "q2_range", "m")
+    if not lo < hi:
+        raise v.InvalidParameterError("q2_range", f"needs LO < HI, got [{lo!r}, {hi!r}]")
+    ws = AnnularSector(lo, hi, *data.q1_range)
+    V = np.array([v.magnitude(data.V[0], "V1", "rad/s"), v.magnitude(data.V[1], "V2", "m/s")])
+    return ws, V
 
 
 def solve_ex2(data: Ex2Data = EX2, *, closed_form: bool = True) -> Ex2Result:
     """Longest straight path in the RP workspace and its minimum-time motion.
 
+    Everything is in closed form: the segment (:func:`~robotics_i.workspace.longest_segment`), the
+    switch points and the time (:func:`~robotics_i.timing.rp_line_min_time`) and, when joint 1 is
+    saturated all along, the exam's formulas for ``q2(t)`` and ``s(t)``.
+
     Parameters
     ----------
     data : Ex2Data
+        Ranges with ``0 < r_min < r_max`` and limits in the package's magnitude domain.
     closed_form : bool
-        Also derive the sympy closed forms when joint 1 is saturated along
-        the whole path (about 0.5 s).
+        Also evaluate the closed forms of the motion (and their agreement with the timing).
 
     Examples
     --------
-    >>> res = solve_ex2(closed_form=False)
-    >>> round(res.segment.length, 4), round(res.timing.T, 9)
-    (1.7321, 3.0)
+    >>> res = solve_ex2()
+    >>> round(res.segment.length, 4), round(res.timing.T, 9), res.limiting_joints
+    (1.7321, 3.0, (0,))
     """
-    from scipy import optimize
-
-    lo, hi = data.q2_range
-    if not float(lo) > 0:
-        raise v.InvalidParameterError("q2_range", f"LO must be > 0 (at q2 = 0 the angle q1 is undefined), got {lo!r}")
-    ws = AnnularSector(lo, hi, *data.q1_range)
-    V = v.vector(data.V, "V", 2)
-    if np.any(V <= 0):
-        raise v.InvalidParameterError("V", f"both velocity limits must be > 0, got {V.tolist()}")
+    ws, V = _ex2_checked(data)
     seg = longest_segment(ws)
-    q1_A = ws.phi_min + float(np.mod(np.arctan2(seg.A[1], seg.A[0]) - ws.phi_min, 2 * np.pi))
-    path = rp_line_path(seg.A, seg.B, q1_A)
-    timing = min_time_velocity_limited(path, V)
-    s_grid = np.unique(np.concatenate([np.linspace(0.0, path.L, 4001), timing.breaks]))
-    sd = timing.sdot_max(s_grid)
-    qdot = np.abs(path.dq_of(s_grid)) * sd[:, None]
-    i_min = int(np.argmin(sd))
-    lo_s, hi_s = s_grid[max(i_min - 1, 0)], s_grid[min(i_min + 1, s_grid.size - 1)]
-    opt = optimize.minimize_scalar(lambda x: float(timing.sdot_max(x)), bounds=(lo_s, hi_s), method="bounded",
-                                   options={"xatol": 1e-12})  # fmt: skip
-    E = seg.touch if seg.touch is not None else 0.5 * (seg.A + seg.B)
-    s_E = float(np.hypot(*(E - seg.A)))
-    q_A, q_E, q_B = path.q_of(np.array([0.0, s_E, path.L]))
+    timing = rp_line_min_time(seg.line, V)
+    path = timing.path
+    x_E = 0.0 if seg.touch is not None else 0.5 * (path.lo + path.hi)
+    q_A, q_E, q_B = path.q_of(np.array([path.lo, x_E, path.hi]))
+    # extremes of the speeds lie at the ends, at the breaks, or at the foot (x = 0): on each piece the
+    # bounds V_i / |q_i'(x)| are monotonic in |x|
+    cand = np.unique(np.concatenate([timing.breaks, [0.0] if path.lo < 0.0 < path.hi else []]))
+    speed = timing.sdot_max(cand)
+    qdot = np.abs(path.dq_of(cand)) * speed[:, None]
+    for j in set(timing.saturated):
+        qdot[:, j] = np.minimum(qdot[:, j], V[j])  # a saturated joint is at its limit exactly
+    max_qdot = qdot.max(axis=0)
+    for j in set(timing.saturated):
+        max_qdot[j] = V[j]
+    share = timing.saturated_time_fraction
+    limiting = tuple(int(j) for j in np.flatnonzero(share > SHARE_TOL))
+    whole = bool(timing.saturated_fraction[1:].sum() <= SHARE_TOL)
+    ends = max(qdot[0, 1], qdot[-1, 1])
+    at_end = bool(ends >= qdot[:, 1].max() * (1 - SINGULAR_REL))
     cf = dev = None
-    if closed_form and timing.saturated_fraction[0] == 1.0:
+    if closed_form and whole:
         cf = rp_saturated_closed_form(seg.A, seg.B, V[0])
         t = np.linspace(0.0, timing.T, 301)
-        num = timing.sample(t)
-        ana = cf.evaluate(t)
+        num, ana = timing.sample(t), cf.evaluate(t)
         dev = float(max(
             np.abs(ana["q2"] - num.q[:, 1]).max(), np.abs(ana["s"] - num.s).max(),
             np.abs(ana["q2dot"] - num.qdot[:, 1]).max(), np.abs(ana["sdot"] - num.sdot).max(),
         ))  # fmt: skip
     return Ex2Result(
-        data, planar_rp_arm(), ws, seg, path, q_A, q_E, q_B, timing,
-        qdot.max(axis=0), min(float(opt.fun), float(sd.min())), cf, dev,
+        data, planar_rp_arm(), ws, seg, path, q_A, q_E, q_B, timing, max_qdot, float(speed.min()),
+        limiting, whole, at_end, cf, dev,
     )  # fmt: skip
 
 
 # ------------------------------------------------------------------------ exercise 3
+
+
+@dataclass(frozen=True)
+class Regularity:
+    """How far the desired path and the controlled motion stay from the arm's singular sets.
+
+    The anthropomorphic arm is singular on the axis of joint 1 and where the elbow is stretched or folded
+    (``sin q3 = 0``: the spheres of radii ``a2 + a3`` and ``|a2 - a3|`` about the shoulder), since
+    ``det J = -a2 a3 rho sin q3`` with ``rho`` the distance from the axis.  Both measures follow from the
+    end effector's position alone: for the desired path (a segment) they are exact; for the controlled
+    motion, whose path is known in closed form (``p(t) = p_d(t) - exp(-K t) e(0)``), they are minima over
+    time certified by :func:`~robotics_i.control.min_over_time`.
+
+    Attributes
+    ----------
+    path_dist_z0, motion_dist_z0 : float
+        Smallest distance from the axis of joint 1 (m).
+    path_reach, motion_reach : tuple of float
+        Smallest and largest distance from the shoulder (m).
+    path_sin_q3, motion_sin_q3 : float
+        Smallest ``|sin q3|`` (the elbow's distance from stretched or folded).  Along the motion the value
+        reported is the smallest over the simulated joint angles, which keep the digits that
+        ``|p - shoulder|`` loses next to a stretched elbow; the decision that no singularity is met is the
+        certified one above.
+    relative_margin : float
+        ``min(distance from the axis / arm size, |sin q3|)`` over the path and the motion: how close to
+        singular, scale-free (singular at :data:`~robotics_i.tolerances.SINGULAR_REL` or below).
+    """
+
+    path_dist_z0: float
+    path_reach: tuple[float, float]
+    path_sin_q3: float
+    motion_dist_z0: float
+    motion_reach: tuple[float, float]
+    motion_sin_q3: float
+    relative_margin: float
 
 
 @dataclass(frozen=True)
@@ -194,21 +273,40 @@ class Ex3Result:
     k_min : tuple of float or None
         Smallest gain per axis (1/s); None where any positive gain works.
     K : ndarray
-        Gains used in the simulation: ``k_min`` on constrained axes, and
-        the same value on free ones.
+        Gains used in the simulation: the given ones, or ``k_min`` on constrained axes and the same
+        value on free ones.
     run : ClosedLoopRun
         The continuous-time closed loop with ``K`` over ``[0, T]``.
-    e_ratio_at_deadline : float
+    initial_error_zero : bool
+        ``e(0)`` is zero (every component at most :data:`~robotics_i.tolerances.ZERO_ERROR_REL` times the
+        arm's size): the requirement holds for any gains, and the ratios below are None.
+    e_ratio_at_deadline : float or None
         ``|e(deadline)| / |e(0)|`` from the simulation.
-    path_dist_z0 : float
-        Smallest distance of the *desired* path from the axis of joint 1 (m).
-    path_reach : tuple of float
-        Smallest and largest distance of the desired path from the shoulder (m); the reach boundaries,
-        where ``sin q3 = 0``, are ``|a2 - a3|`` and ``a2 + a3``.
+    e_ratio_after_deadline : float or None
+        The largest ``|e(t)| / |e(0)|`` for ``t >= deadline``: the quantity that decides the requirement.
+    meets_requirement : bool
+        ``e_ratio_after_deadline <= fraction`` (or no initial error).
+    error_stays_zero : tuple of bool
+        Per axis, the error is zero during the whole motion (``exp(-K t) e(0)``, exact).
+    error_keeps_sign : tuple of bool
+        Per axis, the error never changes sign (no overshoot).
+    regularity : Regularity
+        Distances from the singular sets (the motion is regular: a singular one is refused).
+    min_abs_det_J : float
+        Smallest ``|det J|`` over the simulated samples (m^3).
     joints_move : tuple of bool
-        Whether each joint moves during the task.
+        Whether each joint moves during the task: its excursion exceeds
+        :data:`~robotics_i.tolerances.MOTION_REL` (rad, or times the arm's size for a prismatic joint).
     joints_at_rest_at_start : tuple of bool
-        Whether each joint's commanded velocity is zero at ``t = 0``.
+        Whether each joint's command at ``t = 0``, ``J(q0)^-1 (p_d_dot(0) + K e(0))``, is zero: its share
+        of the commanded Cartesian speed at most :data:`~robotics_i.tolerances.REST_REL`.
+    run_sampled : ClosedLoopRun or None
+        The sampled implementation with period ``Tc``, when asked for; None also when it diverged into a
+        singular configuration.
+    sampled_ratio_after_deadline : float or None
+        The largest ``|e| / |e(0)|`` of the sampled loop from the deadline on (inf if it diverged).
+    sampled_stable : bool or None
+        Whether every gain is below the sampled loop's bound ``2 / Tc``.
     """
 
     data: Ex3Data
@@ -221,11 +319,35 @@ class Ex3Result:
     k_min: tuple[float | None, ...]
     K: NDArray[np.float64]
     run: ClosedLoopRun
-    e_ratio_at_deadline: float
-    path_dist_z0: float
-    path_reach: tuple[float, float]
+    initial_error_zero: bool
+    e_ratio_at_deadline: float | None
+    e_ratio_after_deadline: float | None
+    meets_requirement: bool
+    error_stays_zero: tuple[bool, ...]
+    error_keeps_sign: tuple[bool, ...]
+    regularity: Regularity
+    min_abs_det_J: float
     joints_move: tuple[bool, ...]
     joints_at_rest_at_start: tuple[bool, ...]
+    run_sampled: ClosedLoopRun | None = None
+    sampled_ratio_after_deadline: float | None = None
+    sampled_stable: bool | None = None
+
+    @property
+    def path_dist_z0(self) -> float:
+        """Smallest distance of the desired path from the axis of joint 1 (m)."""
+        return self.regularity.path_dist_z0
+
+    @property
+    def path_reach(self) -> tuple[float, float]:
+        """Smallest and largest distance of the desired path from the shoulder (m)."""
+        return self.regularity.path_reach
+
+    @property
+    def five_tau(self) -> float | None:
+        """Five time constants of the slowest constrained axis, ``5 / min k`` (s)."""
+        ks = [k for k in self.k_min if k is not None]
+        return 5.0 / min(ks) if ks else None
 
 
 def _segment_distance_to_z(A: NDArray[np.float64], B: NDArray[np.float64]) -> float:
@@ -236,11 +358,17 @@ def _segment_distance_to_z(A: NDArray[np.float64], B: NDArray[np.float64]) -> fl
     return float(np.hypot(*(a + t * d)))
 
 
-def path_reach(traj: CartesianTrajectory) -> tuple[float, float]:
-    """Smallest and largest distance of the straight path ``A -> B`` from the shoulder (the origin), exact.
+def path_reach(traj: CartesianTrajectory, shoulder: NDArray[np.float64] | None = None) -> tuple[float, float]:
+    """Smallest and largest distance of the straight path ``A -> B`` from the shoulder, exact.
 
     The distance to a point is convex along a segment: largest at an end, smallest at the foot of the
-    perpendicular from the origin (or at an end when the foot falls outside).
+    perpendicular from the point (or at an end when the foot falls outside).
+
+    Parameters
+    ----------
+    traj : CartesianTrajectory
+    shoulder : array_like, shape (3,), optional
+        The shoulder (:meth:`robotics_i.kinematics.Arm.shoulder`); the origin by default.
 
     Examples
     --------
@@ -248,62 +376,183 @@ def path_reach(traj: CartesianTrajectory) -> tuple[float, float]:
     >>> [round(r, 4) for r in path_reach(linear_trajectory([0, -2, 0.5], [1, 0, 0.5], 0.5, 5.0))]
     [1.0247, 2.0616]
     """
-    d = traj.direction
-    t = float(np.clip(-(traj.A @ d), 0.0, traj.profile.L))
-    ends = (float(np.linalg.norm(traj.A)), float(np.linalg.norm(traj.B)))
-    return float(np.linalg.norm(traj.A + t * d)), max(ends)
+    S = np.zeros(3) if shoulder is None else np.asarray(shoulder, dtype=float)
+    A, B, d = traj.A - S, traj.B - S, traj.direction
+    t = float(np.clip(-(A @ d), 0.0, traj.profile.L))
+    return float(np.linalg.norm(A + t * d)), max(float(np.linalg.norm(A)), float(np.linalg.norm(B)))
 
 
-def _check_reachable(traj: CartesianTrajectory, a2: float, a3: float) -> tuple[float, float]:
-    """The whole path must lie strictly inside the shell ``|a2 - a3| < |p| < a2 + a3``; returns its reach."""
+def _ex3_checked(data: Ex3Data) -> tuple[Arm, CartesianTrajectory, NDArray[np.float64], float]:
+    arm = anthropomorphic_arm(data.a2, data.a3)
+    A = v.vector(data.A, "A", 3)
+    B = v.vector(data.B, "B", 3)
+    if np.array_equal(A, B):
+        raise v.InvalidParameterError("B", "must differ from A")
+    traj = linear_trajectory(A, B, v.magnitude(data.v_max, "v_max", "m/s"), v.magnitude(data.a_max, "a_max", "m/s^2"))
+    a2, a3 = arm.values[:2]
     lo, hi = abs(a2 - a3), a2 + a3
+    S = arm.shoulder()
     for name, P in (("A", traj.A), ("B", traj.B)):
-        r = float(np.linalg.norm(P))
+        r = float(np.linalg.norm(P - S))
         if not lo < r < hi:
             raise v.InvalidParameterError(
-                name, f"outside the workspace: needs {lo:g} < |{name}| < {hi:g} m, got {r:.4g}"
+                name, f"outside the workspace: needs {lo:g} < |{name} - shoulder| < {hi:g} m, got {r:.6g}"
             )
-    reach = path_reach(traj)
-    if not reach[0] > lo:
+    if not path_reach(traj, S)[0] > lo:
         raise v.InvalidParameterError("A, B", f"the path enters the inner hole |p| <= {lo:g} m of the workspace")
-    return reach
+    q0 = v.vector(data.theta0, "theta0", 3)
+    r = v.in_open_interval(data.deadline_fraction_of_T, "deadline_fraction_of_T", 0.0, 1.0)
+    td = r * traj.profile.T
+    if not td > 0.0:
+        raise v.InvalidParameterError("deadline_fraction_of_T", f"gives a deadline of 0 s, got {r!r}")
+    v.in_open_interval(data.fraction, "fraction", 0.0, 1.0)
+    return arm, traj, q0, td
 
 
-def solve_ex3(data: Ex3Data = EX3, *, n_samples: int = 1001) -> Ex3Result:
+def _sin_q3(r: float, a2: float, a3: float) -> float:
+    """``|sin q3|`` at distance ``r`` from the shoulder, from the margins to both spheres (no cancellation)."""
+    outer, inner = a2 + a3, abs(a2 - a3)
+    prod = max(outer - r, 0.0) * (outer + r) * max(r - inner, 0.0) * (r + inner)
+    return math.sqrt(prod) / (2.0 * a2 * a3)
+
+
+def _regularity(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], e0: NDArray[np.float64],
+                q0: NDArray[np.float64]) -> Regularity:  # fmt: skip
+    """Distances from the singular sets; :class:`SingularConfigurationError` naming the cause when one is met."""
+    a2, a3 = arm.values[:2]
+    size, inner, outer = a2 + a3, abs(a2 - a3), a2 + a3
+    S = arm.shoulder()
+    if is_singular(arm.J(q0)):
+        raise SingularConfigurationError(q0, float(arm.det_J(q0)), "the initial configuration is singular",
+                                         "theta0")  # fmt: skip
+
+    def verdict(z0: float, reach: tuple[float, float]) -> tuple[float, str | None]:
+        s3 = min(_sin_q3(reach[0], a2, a3), _sin_q3(reach[1], a2, a3))
+        if z0 <= SINGULAR_REL * size:
+            return s3, "the axis of joint 1"
+        if s3 <= SINGULAR_REL:
+            return s3, "a stretched or folded elbow (sin q3 = 0)"
+        return s3, None
+
+    path_z0 = _segment_distance_to_z(traj.A, traj.B)
+    reach = path_reach(traj, S)
+    path_s3, where = verdict(path_z0, reach)
+    if where:
+        raise SingularConfigurationError(q0, 0.0, f"the desired path meets {where}, a singularity", "A, B")
+    T = traj.profile.T
+    lam = np.linalg.eigvalsh(K)
+    e_norm = float(np.linalg.norm(e0))
+
+    def lip(t: NDArray[np.float64]) -> NDArray[np.float64]:  # |p_dot| <= |p_d_dot| + |K e(t)|, |e(t)| decays
+        return traj.profile.v_peak + lam[-1] * e_norm * np.exp(-lam[0] * t)
+
+    def p(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        return traj.p_d(t) - closed_loop_error(K, e0, t)
+
+    band = 1e-3 * size  # near a boundary the minima are searched exactly
+    fast = np.geomspace(1e-3, 50.0, 400) / lam[0]  # resolves the decay of the initial error
+    z0 = min_over_time(lambda t: np.hypot(p(t)[:, 0], p(t)[:, 1]), T, lip, floor=band, extra=fast)
+    r_lo = min_over_time(lambda t: np.linalg.norm(p(t) - S, axis=1), T, lip, floor=inner + band, extra=fast)
+    r_hi = -min_over_time(lambda t: -np.linalg.norm(p(t) - S, axis=1), T, lip, floor=-(outer - band), extra=fast)
+    s3, where = verdict(z0, (r_lo, r_hi))
+    if where:
+        raise SingularConfigurationError(q0, 0.0, f"the controlled motion from it meets {where}, a singularity",
+                                         "theta0")  # fmt: skip
+    margin = min(path_z0 / size, path_s3, z0 / size, s3)
+    return Regularity(path_z0, reach, path_s3, z0, (r_lo, r_hi), s3, margin)
+
+
+def _max_ratio_after(run: ClosedLoopRun, deadline: float, n0: float) -> float:
+    n = np.linalg.norm(run.e, axis=1)
+    return float(n[run.t >= deadline * (1 - 1e-12)].max() / n0)
+
+
+def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, Tc: float | None = None,
+              n_samples: int = 1001) -> Ex3Result:  # fmt: skip
     """Kinematic control of the 3R arm along a trapezoidal straight path.
+
+    Parameters
+    ----------
+    data : Ex3Data
+    gains : array_like, shape (3,), optional
+        Diagonal gains to simulate instead of the smallest ones.
+    Tc : float, optional
+        Also simulate the sampled implementation with this period (s).
+    n_samples : int
+        Samples of the simulated motion (>= 3).
 
     Raises
     ------
     SingularConfigurationError
-        If ``theta(0)`` or the controlled motion meets a singularity.
+        If ``theta(0)``, the desired path or the controlled motion meets a singularity; its
+        ``parameter`` names the cause (``"theta0"`` or ``"A, B"``).
 
     Examples
     --------
     >>> res = solve_ex3(n_samples=101)
-    >>> round(res.k_min[1], 4), res.k_min[0] is None
-    (2.6209, True)
+    >>> round(res.k_min[1], 4), res.k_min[0] is None, res.joints_at_rest_at_start
+    (2.6209, True, (True, False, False))
     """
-    arm = anthropomorphic_arm(data.a2, data.a3)
-    traj = linear_trajectory(data.A, data.B, data.v_max, data.a_max)
-    reach = _check_reachable(traj, data.a2, data.a3)
-    q0 = v.vector(data.theta0, "theta0", 3)
-    r = v.in_open_interval(data.deadline_fraction_of_T, "deadline_fraction_of_T", 0.0, 1.0)
-    T = traj.profile.T
-    td = r * T
+    arm, traj, q0, td = _ex3_checked(data)
+    a2, a3 = arm.values[:2]
+    size = a2 + a3
     p0 = arm.p(q0)
     e0 = traj.p_d(0.0) - p0
-    k_min = minimal_gains(e0, data.fraction, td)
-    k_used = [k for k in k_min if k is not None] or list(minimal_gains([1.0], data.fraction, td))
-    K = np.array([k_used[0] if k is None else k for k in k_min])
+    k_min = minimal_gains(e0, data.fraction, td, size)
+    zero = all(k is None for k in k_min)
+    if gains is None:
+        k_any = next((k for k in k_min if k is not None), None) or minimal_gains([1.0], data.fraction, td, 1.0)[0]
+        K = np.array([k_any if k is None else k for k in k_min], dtype=float)
+    else:
+        K = v.vector(gains, "gains", 3)
+        if np.any(K <= 0):
+            raise v.InvalidParameterError("gains", f"each gain must be > 0, got {K.tolist()}")
+    stiffness = float(K.max() * traj.profile.T)
+    if stiffness > MAX_STIFFNESS:
+        name = "gains" if gains is not None else "deadline_fraction_of_T"
+        raise v.InvalidParameterError(
+            name,
+            f"gives k T = {stiffness:.3g} > {MAX_STIFFNESS:g}: the error would vanish within 1e-10 T, "
+            "a loop too stiff to simulate faithfully",
+        )
+    reg = _regularity(arm, traj, np.diag(K), e0, q0)
     n = max(v.positive_int(n_samples, "n_samples"), 3)
     run = simulate(arm, traj, K, q0, n_samples=n, extra_times=[td])  # sampled exactly at the deadline too
-    e_td = run.e[np.searchsorted(run.t, td)]
+    # |sin q3| from the joint angles keeps the digits that |p - shoulder| loses next to a stretched elbow
+    s3 = float(np.abs(np.sin(run.q[:, 2])).min())
+    reg = replace(reg, motion_sin_q3=s3, relative_margin=min(reg.path_dist_z0 / size, reg.path_sin_q3,
+                                                              reg.motion_dist_z0 / size, s3))  # fmt: skip
     n0 = float(np.linalg.norm(e0))
-    ratio = float(np.linalg.norm(e_td) / n0) if n0 > 0 else 0.0
-    scale = np.abs(run.qdot).max()
-    moves = tuple(bool(x > 1e-9 * max(scale, 1.0)) for x in np.abs(run.qdot).max(axis=0))
-    rest0 = tuple(bool(abs(x) <= 1e-12 * max(scale, 1.0)) for x in run.qdot[0])
+    if zero:
+        ratio = ratio_after = None
+        meets = True
+    else:
+        ratio = float(np.linalg.norm(run.e[np.searchsorted(run.t, td)]) / n0)
+        ratio_after = _max_ratio_after(run, td, n0)
+        meets = ratio_after <= data.fraction * (1 + 1e-9)
+    e_exact = closed_loop_error(np.diag(K), e0, run.t)
+    ztol = ZERO_ERROR_REL * size
+    stays_zero = tuple(bool(x) for x in np.abs(e_exact).max(axis=0) <= ztol)
+    keeps_sign = tuple(bool(np.all(e_exact[:, i] * np.sign(e0[i]) >= -ztol)) for i in range(3))
+    excursion = np.ptp(run.q, axis=0)
+    moves = tuple(bool(x > MOTION_REL) for x in excursion)
+    J0 = arm.J(q0)
+    e0_counted = np.array([0.0 if k is None else e for k, e in zip(k_min, e0, strict=True)])  # zero means zero
+    qdot0 = np.linalg.solve(J0, traj.pd_dot(0.0) + K * e0_counted)
+    share = np.linalg.norm(J0, axis=0) * np.abs(qdot0)
+    cart = float(np.linalg.norm(J0 @ qdot0))
+    rest0 = tuple(bool(x <= REST_REL * cart) for x in share)
+    extra: dict[str, object] = {}
+    if Tc is not None:
+        tc = v.positive(Tc, "Tc")
+        try:
+            run_d: ClosedLoopRun | None = simulate_discrete(arm, traj, K, q0, Tc=tc)
+        except SingularConfigurationError:  # an unstable sampled loop can drive the arm into a singularity
+            run_d = None
+        ratio_d = (math.inf if run_d is None else _max_ratio_after(run_d, td, n0)) if not zero else None
+        extra = {"run_sampled": run_d, "sampled_ratio_after_deadline": ratio_d,
+                 "sampled_stable": bool(np.all(K < 2.0 / tc))}  # fmt: skip
     return Ex3Result(
-        data, arm, traj, q0, p0, e0, td, k_min, K, run, ratio,
-        _segment_distance_to_z(traj.A, traj.B), reach, moves, rest0,
+        data, arm, traj, q0, p0, e0, td, k_min, K, run, zero, ratio, ratio_after, bool(meets), stays_zero,
+        keeps_sign, reg, float(np.abs(run.det_J).min()), moves, rest0, **extra,  # type: ignore[arg-type]
     )  # fmt: skip

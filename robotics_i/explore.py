@@ -13,20 +13,19 @@ imported when an explorer is created.
 
 from __future__ import annotations
 
+import html
 import math
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from matplotlib import pyplot as plt
 
-from .control import ClosedLoopRun, linear_trajectory, simulate, simulate_discrete
-from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data
-from .exercises import Ex1Result, Ex2Result, solve_ex1, solve_ex2
-from .kinematics import SingularConfigurationError, anthropomorphic_arm
+from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
+from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
 from .plots import STYLE, error_norm_axes, speed_limits_figure, uncertainty_figure, workspace_figure
+from .quantities import TABLES
 
-__all__ = ["Ex1Explorer", "Ex2Explorer", "Ex3Case", "Ex3Explorer"]
+__all__ = ["Ex1Explorer", "Ex2Explorer", "Ex3Explorer", "summary"]
 
 DEG = math.pi / 180.0
 PULSES = (256, 512, 1024, 2048, 4096, 8192, 16384, 32768, 65536)
@@ -125,10 +124,7 @@ class Ex1Explorer(_Explorer):
         uncertainty_figure(result, fig=self.figure)
 
     def describe(self, result: Ex1Result) -> str:
-        u = result.uncertainty
-        sg = " ".join("+" if s > 0 else "−" for s in u.worst.signs)
-        det = abs(np.linalg.det(u.J))
-        return f"max |Δp| = <b>{u.max_norm * 1e3:.4f} mm</b> at the corner ({sg}); |det J| = {det:.4f} m²"
+        return summary("ex1", result, ["max_norm_mm", "worst_signs", "relative_det_J"])
 
 
 class Ex2Explorer(_Explorer):
@@ -138,8 +134,8 @@ class Ex2Explorer(_Explorer):
     --------
     >>> ex = Ex2Explorer()
     >>> ex.controls["V2"].value = 0.5
-    >>> round(ex.result.timing.T, 4), bool(ex.result.timing.saturated_fraction[1] > 0)
-    (3.4217, True)
+    >>> round(ex.result.timing.T, 4), ex.result.limiting_joints
+    (3.4217, (0, 1))
     """
 
     size = (10.0, 4.2)
@@ -168,50 +164,7 @@ class Ex2Explorer(_Explorer):
         speed_limits_figure(result, ax=a2)
 
     def describe(self, result: Ex2Result) -> str:
-        f = result.timing.saturated_fraction
-        return (
-            f"L = {result.segment.length:.4f} m ({result.segment.family}); <b>T = {result.timing.T:.4f} s</b>; "
-            f"saturated: joint 1 on {f[0]:.0%}, joint 2 on {f[1]:.0%} of the path"
-        )
-
-
-@dataclass(frozen=True)
-class Ex3Case:
-    """Exercise 3 with given gains and sample time: the continuous and the sampled closed loops.
-
-    Attributes
-    ----------
-    T, deadline : float
-        Nominal motion time and deadline (s).
-    run : ClosedLoopRun
-        The continuous closed loop.
-    run_d : ClosedLoopRun or None
-        The sampled (``Tc``) closed loop; None when it diverged into a singular configuration.
-    ratio, ratio_d : float
-        ``|e(deadline)| / |e(0)|`` of each.
-    meets, meets_d : bool
-        Whether ``|e(t)| <= fraction |e(0)|`` for every sample from the deadline on.
-    stable_d : bool
-        Whether every gain is below the sampled-loop bound ``2 / Tc``.
-    """
-
-    T: float
-    deadline: float
-    fraction: float
-    run: ClosedLoopRun
-    run_d: ClosedLoopRun | None
-    ratio: float
-    ratio_d: float
-    meets: bool
-    meets_d: bool
-    stable_d: bool
-
-
-def _meets(run: ClosedLoopRun, deadline: float, fraction: float) -> tuple[float, bool]:
-    n = np.linalg.norm(run.e, axis=1)
-    after = run.t >= deadline - 1e-12
-    ratio = float(np.interp(deadline, run.t, n) / n[0])
-    return ratio, bool(np.all(n[after] <= fraction * n[0] * (1 + 1e-9)))
+        return summary("ex2", result, ["L", "T", "limiting_joint", "saturated_fraction"])
 
 
 class Ex3Explorer(_Explorer):
@@ -221,7 +174,7 @@ class Ex3Explorer(_Explorer):
     --------
     >>> ex = Ex3Explorer()
     >>> ex.controls["k_y"].value = 2.0       # below the smallest gain: misses the deadline
-    >>> ex.result.meets
+    >>> ex.result.meets_requirement
     False
     """
 
@@ -239,37 +192,27 @@ class Ex3Explorer(_Explorer):
         }
 
     @staticmethod
-    def compute(*, k_x: float, k_y: float, k_z: float, v_max: float, a_max: float, Tc: float) -> Ex3Case:
-        """Exercise 3's arm, path and initial configuration with these gains, bounds and sample time."""
-        arm = anthropomorphic_arm(EX3.a2, EX3.a3)
-        traj = linear_trajectory(EX3.A, EX3.B, v_max, a_max)
-        K = np.array([k_x, k_y, k_z])
-        T = traj.profile.T
-        deadline = EX3.deadline_fraction_of_T * T
-        run = simulate(arm, traj, K, EX3.theta0, n_samples=401, extra_times=[deadline])
-        ratio, meets = _meets(run, deadline, EX3.fraction)
-        try:
-            run_d: ClosedLoopRun | None = simulate_discrete(arm, traj, K, EX3.theta0, Tc=Tc)
-        except SingularConfigurationError:  # an unstable sampled loop can drive the arm into a singularity
-            run_d = None
-        ratio_d, meets_d = (math.inf, False) if run_d is None else _meets(run_d, deadline, EX3.fraction)
-        return Ex3Case(T, deadline, EX3.fraction, run, run_d, ratio, ratio_d, meets, meets_d, bool(np.all(K < 2 / Tc)))
+    def compute(*, k_x: float, k_y: float, k_z: float, v_max: float, a_max: float, Tc: float) -> Ex3Result:
+        """Exercise 3 (:func:`~robotics_i.exercises.solve_ex3`) with these gains, bounds and sample time."""
+        data = Ex3Data(v_max=float(v_max), a_max=float(a_max))
+        return solve_ex3(data, gains=np.array([k_x, k_y, k_z], dtype=float), Tc=float(Tc), n_samples=401)
 
-    def draw(self, result: Ex3Case) -> None:
+    def draw(self, result: Ex3Result) -> None:
         self.figure.clear()
         ax = self.figure.subplots()
         runs = {"continuous": result.run}
-        if result.run_d is not None:
-            runs[f"sampled, Tc = {self.controls['Tc'].value:.3g} s"] = result.run_d
-        error_norm_axes(ax, runs, result.fraction, result.deadline, "error norm")
+        if result.run_sampled is not None:
+            runs[f"sampled, Tc = {self.controls['Tc'].value:.3g} s"] = result.run_sampled
+        error_norm_axes(ax, runs, result.data.fraction, result.deadline, "error norm")
         top = 1.2 * float(np.linalg.norm(result.run.e[0])) * 1e3
         ax.set_ylim(0, top)
 
-    def describe(self, result: Ex3Case) -> str:
-        ok = lambda b: "meets" if b else "<b>misses</b>"  # noqa: E731
-        return (
-            f"T = {result.T:.4f} s; at the deadline {result.deadline:.4f} s: |e|/|e(0)| = {result.ratio:.4f} "
-            f"(continuous, {ok(result.meets)} the {result.fraction:.0%} bound), {result.ratio_d:.4f} "
-            f"(sampled, {ok(result.meets_d)}); sampled loop "
-            + ("stable (k &lt; 2/Tc)" if result.stable_d else "<b>beyond the bound 2/Tc</b>")
-        )
+    def describe(self, result: Ex3Result) -> str:
+        return summary("ex3", result, ["T", "e_ratio_after_deadline", "meets_requirement",
+                                       "sampled_ratio_after_deadline", "sampled_stable"])  # fmt: skip
+
+
+def summary(exercise: str, result: Any, keys: list[str]) -> str:
+    """One line ``label = value`` of the given quantities (HTML), from the exercise's table of quantities."""
+    table = TABLES[exercise]
+    return "; ".join(f"{html.escape(table[k].label)} = <b>{html.escape(table[k].display(result))}</b>" for k in keys)

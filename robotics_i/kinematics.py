@@ -1,12 +1,12 @@
 """Direct, differential and inverse kinematics, derived once with sympy.
 
-A :class:`KinematicModel` holds the symbolic position map ``p = f(q)`` of a
-robot (joint symbols ``q``, geometric parameter symbols), from which the
-analytic Jacobian ``J = df/dq`` and, for square ``J``, its factored
-determinant are derived.  An :class:`Arm` is a model with numbers for its
-parameters; its methods evaluate the *same* expressions numerically through
-``lambdify(..., cse=True)``, vectorised over any batch of configurations
-(shape ``(..., n)``).
+A :class:`KinematicModel` holds the symbolic position map ``p = f(q)`` of a robot (joint symbols ``q``,
+geometric parameter symbols), from which the analytic Jacobian ``J = df/dq``, for square ``J`` its
+factored determinant, and the exact increment ``f(q + dq) - f(q)`` (written without cancellation) are
+derived.  An :class:`Arm` is a model with numbers for its parameters; its methods evaluate the *same*
+expressions numerically, vectorised over any batch of configurations (shape ``(..., n)``).  The models
+named below are registered formulas (:mod:`robotics_i._lambdify`): their numeric code is generated once
+from the sympy expressions, so evaluating them needs no symbolic work.
 
 Models provided:
 
@@ -15,23 +15,26 @@ Models provided:
 * :func:`planar_rp` -- the planar RP robot in polar form ``p = q2 (cos q1, sin q1)``;
 * :func:`anthropomorphic_3r` -- the 3R anthropomorphic arm (elbow type).
 
-Closed-form inverse kinematics: :func:`rp_inverse` and
-:func:`anthropomorphic_inverse` (with the shoulder/elbow choice explicit).
+Closed-form inverse kinematics: :func:`rp_inverse` and :func:`anthropomorphic_inverse` (with the
+shoulder/elbow choice explicit).
 """
 
 from __future__ import annotations
 
 import functools
-from collections.abc import Sequence
-from dataclasses import dataclass, field
-from typing import Literal
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
-from ._lambdify import vectorize
+from ._lambdify import compiled, formula, vectorize
+from .tolerances import SINGULAR_REL
+
+if TYPE_CHECKING:
+    import sympy as sp
 
 __all__ = [
     "Arm",
@@ -44,6 +47,8 @@ __all__ = [
     "anthropomorphic_inverse",
     "dh_model",
     "dh_transform",
+    "exact_increment",
+    "is_singular",
     "planar_2r",
     "planar_2r_arm",
     "planar_rp",
@@ -52,6 +57,8 @@ __all__ = [
     "rp_inverse_expression",
     "solve_regular",
 ]
+
+What = Literal["p", "J", "det_J", "origins", "dp"]
 
 
 class SingularConfigurationError(ValueError):
@@ -65,32 +72,39 @@ class SingularConfigurationError(ValueError):
         The configuration, in rad (revolute) or m (prismatic).
     det : float
         ``det J(q)`` there.
+    parameter : str or None
+        The datum that leads to the singularity, when the caller knows it (for example ``"theta0"``
+        or ``"A, B"``); None otherwise.
     """
 
-    def __init__(self, q: NDArray[np.float64], det: float) -> None:
-        super().__init__(f"q: configuration {np.round(q, 6).tolist()} is singular (det J = {det:.3g})")
+    def __init__(self, q: NDArray[np.float64], det: float, message: str | None = None,
+                 parameter: str | None = None) -> None:  # fmt: skip
+        text = message or f"configuration {np.round(q, 6).tolist()} is singular (det J = {det:.3g})"
+        super().__init__(f"{parameter or 'q'}: {text}")
         self.q = q
         self.det = det
+        self.parameter = parameter
 
 
 class UnreachablePointError(ValueError):
     """A Cartesian point lies outside the reachable workspace."""
 
 
+# --------------------------------------------------------------------------- symbolic pieces
+
+
 @dataclass(frozen=True)
 class DHRow:
     """One row of a Denavit-Hartenberg table (standard convention).
 
-    The homogeneous transform of the row is
-    ``Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)``; the joint variable
-    replaces ``theta`` for a revolute joint and ``d`` for a prismatic one.
+    The homogeneous transform of the row is ``Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)``; the
+    joint variable replaces ``theta`` for a revolute joint and ``d`` for a prismatic one.
 
     Parameters
     ----------
     alpha, a, d, theta : float or sympy expression
-        Twist (rad), length (m), offset (m) and angle (rad).  ``theta``
-        (revolute) or ``d`` (prismatic) is the *offset* added to the joint
-        variable.
+        Twist (rad), length (m), offset (m) and angle (rad).  ``theta`` (revolute) or ``d``
+        (prismatic) is the *offset* added to the joint variable.
     joint : {"R", "P"}
         Joint type.
 
@@ -119,37 +133,104 @@ def dh_transform(alpha: object, a: object, d: object, theta: object) -> sp.Matri
     >>> dh_transform(0, 1, 0, 0)[0, 3]
     1
     """
+    import sympy as sp
+
     ca, sa = sp.cos(alpha), sp.sin(alpha)
     ct, st = sp.cos(theta), sp.sin(theta)
-    return sp.Matrix(
-        [
-            [ct, -st * ca, st * sa, a * ct],
-            [st, ct * ca, -ct * sa, a * st],
-            [0, sa, ca, d],
-            [0, 0, 0, 1],
-        ]
-    )
+    return sp.Matrix([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
+
+
+def exact_increment(expr: sp.Expr, shift: dict[Any, Any]) -> sp.Expr:
+    """``expr(q + dq) - expr(q)``, written so that evaluating it loses nothing to cancellation.
+
+    Computing ``f(q + dq) - f(q)`` as a difference of two evaluations cancels all but a few digits when
+    ``dq`` is small (an encoder resolution of 1e-9 rad leaves about 7 correct digits).  Here the
+    difference is taken symbolically, term by term: ``Delta(u v) = Delta(u) v(q + dq) + u Delta(v)``,
+    ``Delta cos A = -2 sin(A + Delta A / 2) sin(Delta A / 2)``,
+    ``Delta sin A = 2 cos(A + Delta A / 2) sin(Delta A / 2)``, and similar rules for powers, so every term
+    carries its small factor explicitly.
+
+    Parameters
+    ----------
+    expr : sympy expression
+    shift : dict
+        ``{q_i: dq_i}``: each variable and its increment (a symbol).
+
+    Returns
+    -------
+    sympy expression
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> q, dq, l = sp.symbols("q dq l")
+    >>> exact_increment(l * sp.cos(q), {q: dq})
+    -2*l*sin(dq/2)*sin(dq/2 + q)
+    """
+    import sympy as sp
+
+    moved = {k: k + d for k, d in shift.items()}
+
+    def delta(e: sp.Expr) -> sp.Expr:
+        if not e.free_symbols & set(shift):
+            return sp.S.Zero
+        if e in shift:
+            return shift[e]
+        if e.is_Add:
+            return sp.Add(*(delta(a) for a in e.args))
+        if e.is_Mul:
+            u, w = e.args[0], sp.Mul(*e.args[1:])
+            return delta(u) * w.xreplace(moved) + u * delta(w)
+        if isinstance(e, sp.cos | sp.sin):
+            A = e.args[0]
+            dA = delta(A)
+            half = sp.sin(dA / 2)
+            if isinstance(e, sp.cos):
+                return -2 * sp.sin(A + dA / 2) * half
+            return 2 * sp.cos(A + dA / 2) * half
+        if e.is_Pow and e.exp.is_Integer and e.exp > 0:
+            u, n = e.base, int(e.exp)
+            um = u.xreplace(moved)
+            return delta(u) * sp.Add(*(um**k * u ** (n - 1 - k) for k in range(n)))
+        if e.is_Pow and e.exp == sp.Rational(1, 2):
+            u = e.base
+            return delta(u) / (sp.sqrt(u.xreplace(moved)) + sp.sqrt(u))
+        raise NotImplementedError(f"exact_increment: no rule for {type(e).__name__} in {e}")
+
+    return delta(sp.sympify(expr))
 
 
 @dataclass(frozen=True)
+class _Symbolic:
+    q: tuple[Any, ...]
+    params: tuple[Any, ...]
+    p: Any
+    origins: Any
+
+
 class KinematicModel:
     """Symbolic position kinematics ``p = f(q)`` and everything derived from it.
+
+    The symbolic expressions are built on first use (by ``build``); the numeric functions of a model
+    with a ``key`` are the package's registered formulas ``key.p``, ``key.J``, ... (generated code, no
+    sympy at run time), those of any other model are compiled from the expressions on first use.
 
     Parameters
     ----------
     name : str
         Human-readable name.
-    q : tuple of sympy.Symbol
-        Joint variables.
-    params : tuple of sympy.Symbol
-        Geometric parameters; an :class:`Arm` gives them values.
-    p : sympy.ImmutableMatrix
-        End-effector position, a column vector (2 rows for planar robots).
     joints : str
         Joint types, one letter per joint (``"R"`` or ``"P"``).
-    origins : sympy.ImmutableMatrix
-        Positions of the base, of each joint's frame and of the end effector,
-        one per column (for drawing the arm).
+    m : int
+        Dimension of the task (position) space.
+    params : sequence of str
+        Names of the geometric parameters, in the order an :class:`Arm` gives their values.
+    build : callable
+        ``build() -> (q, params, p, origins)``: joint symbols, parameter symbols, the end-effector
+        position (a column) and the positions of the base, of each joint's frame and of the end effector
+        (one per column, for drawing the arm).
+    key : str, optional
+        Name of the model's registered formulas.
 
     Examples
     --------
@@ -160,49 +241,123 @@ class KinematicModel:
     l1*l2*sin(q2)
     """
 
-    name: str
-    q: tuple[sp.Symbol, ...]
-    params: tuple[sp.Symbol, ...]
-    p: sp.ImmutableMatrix
-    joints: str
-    origins: sp.ImmutableMatrix
-    _cache: dict = field(default_factory=dict, compare=False, repr=False, hash=False)
+    def __init__(self, name: str, joints: str, m: int, params: Sequence[str],
+                 build: Callable[[], tuple[Any, Any, Any, Any]], key: str | None = None) -> None:  # fmt: skip
+        self.name, self.joints, self.m, self.param_names, self.key = name, joints, m, tuple(params), key
+        self._build = build
+
+    def __repr__(self) -> str:
+        return f"KinematicModel({self.name!r}, joints={self.joints!r})"
 
     @property
     def n(self) -> int:
         """Number of joints."""
-        return len(self.q)
+        return len(self.joints)
+
+    @functools.cached_property
+    def _symbolic(self) -> _Symbolic:
+        import sympy as sp
+
+        q, params, p, origins = self._build()
+        return _Symbolic(tuple(q), tuple(params), sp.ImmutableMatrix(p), sp.ImmutableMatrix(origins))
 
     @property
-    def m(self) -> int:
-        """Dimension of the task (position) space."""
-        return self.p.shape[0]
-
-    def _memo(self, key: str, build):  # type: ignore[no-untyped-def]
-        if key not in self._cache:
-            self._cache[key] = build()
-        return self._cache[key]
+    def q(self) -> tuple[sp.Symbol, ...]:
+        """Joint symbols."""
+        return self._symbolic.q
 
     @property
+    def params(self) -> tuple[sp.Symbol, ...]:
+        """Parameter symbols."""
+        return self._symbolic.params
+
+    @property
+    def p(self) -> sp.ImmutableMatrix:
+        """End-effector position ``f(q)`` (a column)."""
+        return self._symbolic.p
+
+    @property
+    def origins(self) -> sp.ImmutableMatrix:
+        """Base, joint frames and end effector, one position per column."""
+        return self._symbolic.origins
+
+    @functools.cached_property
     def J(self) -> sp.ImmutableMatrix:
         """Analytic Jacobian ``df/dq`` (simplified)."""
-        return self._memo("J", lambda: sp.ImmutableMatrix(sp.simplify(self.p.jacobian(self.q))))
+        import sympy as sp
 
-    @property
+        return sp.ImmutableMatrix(sp.simplify(self.p.jacobian(self.q)))
+
+    @functools.cached_property
     def det_J(self) -> sp.Expr:
         """``det J``, factored (square Jacobians only)."""
+        import sympy as sp
+
         if self.m != self.n:
             raise ValueError(f"{self.name}: J is {self.m}x{self.n}, it has no determinant")
-        return self._memo("det", lambda: sp.factor(sp.simplify(self.J.det())))
+        return sp.factor(sp.simplify(self.J.det()))
 
-    def numeric(self, what: Literal["p", "J", "det_J", "origins"]):  # type: ignore[no-untyped-def]
-        """Batched numeric function ``g(q_1, ..., q_n, param_1, ...)`` of ``p``, ``J``, ``det_J`` or ``origins``."""
-        return self._memo("num_" + what, lambda: vectorize(getattr(self, what), (*self.q, *self.params)))
+    @functools.cached_property
+    def dq(self) -> tuple[sp.Symbol, ...]:
+        """Symbols of the joint increments (for :attr:`dp`)."""
+        import sympy as sp
 
-    def numeric_point(self):  # type: ignore[no-untyped-def]
+        return tuple(sp.Symbol(f"d{qi.name}", real=True) for qi in self.q)
+
+    @functools.cached_property
+    def dp(self) -> sp.ImmutableMatrix:
+        """``f(q + dq) - f(q)`` without cancellation (:func:`exact_increment`), in the symbols :attr:`dq`."""
+        import sympy as sp
+
+        shift = dict(zip(self.q, self.dq, strict=True))
+        return sp.ImmutableMatrix([exact_increment(e, shift) for e in self.p])
+
+    def expression(self, what: What) -> tuple[Any, tuple[Any, ...]]:
+        """A symbolic quantity of the model and the arguments of its numeric function."""
+        extra = self.dq if what == "dp" else ()
+        return getattr(self, what), (*self.q, *extra, *self.params)
+
+    def numeric(self, what: What) -> Callable[..., NDArray[np.float64]]:
+        """Batched numeric function ``g(q_1, ..., q_n, [dq_1, ..., dq_n,] param_1, ...)``."""
+        if self.key is not None:
+            return compiled(f"{self.key}.{what}")
+        return self._numeric(what)
+
+    @functools.cache  # noqa: B019 - a handful of models live for the whole session
+    def _numeric(self, what: What) -> Callable[..., NDArray[np.float64]]:
+        return vectorize(*self.expression(what))
+
+    def numeric_point(self) -> Callable[..., list[float]]:
         """Scalar numeric function ``(q_1, ..., q_n, param_1, ...) -> [*p, *J]`` (``math`` module, one cse)."""
-        args = (*self.q, *self.params)
-        return self._memo("point_pJ", lambda: sp.lambdify(args, [*self.p, *self.J], modules="math", cse=True))
+        if self.key is not None:
+            return compiled(f"{self.key}.pJ")
+        return self._numeric_point()
+
+    @functools.cache  # noqa: B019
+    def _numeric_point(self) -> Callable[..., list[float]]:
+        import sympy as sp
+
+        return sp.lambdify((*self.q, *self.params), [*self.p, *self.J], modules="math", cse=True)
+
+
+def _register(key: str, factory: Callable[[], KinematicModel], *, point: bool = False) -> None:
+    """Register the formulas of a named (square) model: ``key.p``, ``.J``, ``.det_J``, ``.origins``, ``.dp``.
+
+    With ``point``, also ``key.pJ``: ``f`` and ``J`` together on floats (the ``math`` module).
+    """
+    whats: tuple[What, ...] = ("p", "J", "det_J", "origins", "dp")
+    for what in whats:
+        formula(f"{key}.{what}")(lambda what=what: factory().expression(what))
+    if point:
+
+        def pj() -> tuple[list[Any], tuple[Any, ...]]:
+            m = factory()
+            return [*m.p, *m.J], (*m.q, *m.params)
+
+        formula(f"{key}.pJ", kind="point")(pj)
+
+
+# --------------------------------------------------------------------------- numeric arm
 
 
 @dataclass(frozen=True)
@@ -214,7 +369,7 @@ class Arm:
     model : KinematicModel
         The symbolic model.
     values : tuple of float
-        Parameter values, in the order of ``model.params``.
+        Parameter values, in the order of ``model.param_names``.
 
     Examples
     --------
@@ -227,13 +382,14 @@ class Arm:
     values: tuple[float, ...]
 
     def __post_init__(self) -> None:
-        if len(self.values) != len(self.model.params):
-            raise v.InvalidParameterError("values", f"needs {len(self.model.params)} numbers, got {len(self.values)}")
+        if len(self.values) != len(self.model.param_names):
+            raise v.InvalidParameterError(
+                "values", f"needs {len(self.model.param_names)} numbers, got {len(self.values)}"
+            )
 
-    def _eval(self, what: Literal["p", "J", "det_J", "origins"], q: ArrayLike) -> NDArray[np.float64]:
+    def _eval(self, what: What, q: ArrayLike) -> NDArray[np.float64]:
         qa = v.batch(q, "q", self.model.n)
-        cols = [qa[..., i] for i in range(self.model.n)]
-        return self.model.numeric(what)(*cols, *self.values)
+        return self.model.numeric(what)(*(qa[..., i] for i in range(self.model.n)), *self.values)
 
     def p(self, q: ArrayLike) -> NDArray[np.float64]:
         """Direct kinematics ``f(q)``, shape ``(..., m)``."""
@@ -247,7 +403,20 @@ class Arm:
         """``det J(q)``, shape ``(...)``."""
         return self._eval("det_J", q)
 
-    def point_kinematics(self):  # type: ignore[no-untyped-def]
+    def dp(self, q: ArrayLike, dq: ArrayLike) -> NDArray[np.float64]:
+        """Exact displacement ``f(q + dq) - f(q)``, computed without cancellation, shape ``(..., m)``.
+
+        Examples
+        --------
+        >>> float(planar_2r_arm(1.0, 1.0).dp([0.0, 0.0], [0.0, 1e-12])[1])
+        1e-12
+        """
+        qa = v.batch(q, "q", self.model.n)
+        da = v.batch(dq, "dq", self.model.n)
+        cols = [qa[..., i] for i in range(self.model.n)] + [da[..., i] for i in range(self.model.n)]
+        return self.model.numeric("dp")(*cols, *self.values)
+
+    def point_kinematics(self) -> Callable[[NDArray[np.float64]], tuple[NDArray[np.float64], NDArray[np.float64]]]:
         """A fast ``q -> (f(q), J(q))`` for one configuration, without input checks (for inner loops).
 
         One ``lambdify(..., modules="math", cse=True)`` of ``f`` and ``J`` together, so that their
@@ -273,33 +442,57 @@ class Arm:
         """Base, joint frames and end effector, shape ``(..., n + 1, m)`` (for drawing the arm)."""
         return np.swapaxes(self._eval("origins", q), -1, -2)
 
-    def solve_J(self, q: ArrayLike, rhs: ArrayLike, *, tol: float = 1e-9) -> NDArray[np.float64]:
+    def shoulder(self) -> NDArray[np.float64]:
+        """The origin of frame 1 (the shoulder of the anthropomorphic arm, ``(0, 0, d1)``).
+
+        It does not move with joint 1 when joint 1 turns about ``z0`` and ``a1 = 0``, as in the
+        anthropomorphic arm; the reach of the arm is measured from it.
+
+        Examples
+        --------
+        >>> anthropomorphic_arm(1.5, 1.0, d1=0.3).shoulder().tolist()
+        [0.0, 0.0, 0.3]
+        """
+        return self.link_points(np.zeros(self.model.n))[1]
+
+    def solve_J(self, q: ArrayLike, rhs: ArrayLike, *, tol: float = SINGULAR_REL) -> NDArray[np.float64]:
         """Solve ``J(q) x = rhs`` for one configuration.
 
         Raises
         ------
         SingularConfigurationError
-            If ``|det J(q)|`` is below ``tol`` times the product of the
-            column norms of ``J`` (a scale-free test).
+            If ``q`` is singular by :func:`is_singular`.
         """
         qa = v.vector(q, "q", self.model.n)
         b = v.vector(rhs, "rhs", self.model.m)
         return solve_regular(self.J(qa), b, qa, tol)
 
 
-def solve_regular(
-    J: NDArray[np.float64], b: NDArray[np.float64], q: NDArray[np.float64], tol: float = 1e-9
-) -> NDArray[np.float64]:
-    """``J^-1 b`` for a square ``J`` evaluated at ``q``, or :class:`SingularConfigurationError`.
+def is_singular(J: NDArray[np.float64], tol: float = SINGULAR_REL) -> bool:
+    """Whether a square ``J`` is singular: ``|det J|`` at most ``tol`` times the product of its column norms.
 
-    Singular means ``|det J|`` below ``tol`` times the product of the column norms of ``J`` (a
-    scale-free test: 1 for orthogonal columns, 0 for dependent ones).
+    A scale-free test (1 for orthogonal columns, 0 for dependent ones): scaling the arm, or a column,
+    does not change the verdict.
+
+    Examples
+    --------
+    >>> is_singular(np.array([[1.0, 1.0], [0.0, 1e-12]])), is_singular(np.array([[1e-30, 0.0], [0.0, 1e-30]]))
+    (True, False)
     """
-    det = float(np.linalg.det(J))
     scale = float(np.prod(np.linalg.norm(J, axis=0)))
-    if not abs(det) > tol * max(scale, np.finfo(float).tiny):
-        raise SingularConfigurationError(np.asarray(q, dtype=float), det)
+    return not abs(float(np.linalg.det(J))) > tol * scale or scale == 0.0
+
+
+def solve_regular(
+    J: NDArray[np.float64], b: NDArray[np.float64], q: NDArray[np.float64], tol: float = SINGULAR_REL
+) -> NDArray[np.float64]:
+    """``J^-1 b`` for a square ``J`` evaluated at ``q``; :class:`SingularConfigurationError` if :func:`is_singular`."""
+    if is_singular(J, tol):
+        raise SingularConfigurationError(np.asarray(q, dtype=float), float(np.linalg.det(J)))
     return np.linalg.solve(J, b)
+
+
+# --------------------------------------------------------------------------- the models
 
 
 def dh_model(name: str, rows: Sequence[DHRow], params: Sequence[sp.Symbol]) -> KinematicModel:
@@ -328,6 +521,14 @@ def dh_model(name: str, rows: Sequence[DHRow], params: Sequence[sp.Symbol]) -> K
     """
     if not rows:
         raise v.InvalidParameterError("rows", "needs at least one DH row")
+    rows, params = tuple(rows), tuple(params)
+    return KinematicModel(name, "".join(r.joint for r in rows), 3, [p.name for p in params],
+                          lambda: _dh_chain(rows, params))  # fmt: skip
+
+
+def _dh_chain(rows: Sequence[DHRow], params: Sequence[Any]) -> tuple[Any, Any, Any, Any]:
+    import sympy as sp
+
     q = sp.symbols(f"q1:{len(rows) + 1}", real=True)
     T = sp.eye(4)
     origins = [sp.zeros(3, 1)]
@@ -337,10 +538,32 @@ def dh_model(name: str, rows: Sequence[DHRow], params: Sequence[sp.Symbol]) -> K
         else:
             T = T * dh_transform(row.alpha, row.a, qi + sp.sympify(row.d), row.theta)
         origins.append(sp.simplify(T[:3, 3]))
-    p = sp.ImmutableMatrix(origins[-1])
-    return KinematicModel(
-        name, tuple(q), tuple(params), p, "".join(r.joint for r in rows), sp.ImmutableMatrix.hstack(*origins)
-    )
+    return tuple(q), tuple(params), origins[-1], sp.Matrix.hstack(*origins)
+
+
+def _planar_2r_build() -> tuple[Any, Any, Any, Any]:
+    import sympy as sp
+
+    l1, l2 = sp.symbols("l1 l2", positive=True)
+    q, params, p, origins = _dh_chain([DHRow(a=l1), DHRow(a=l2)], [l1, l2])
+    return q, params, p[:2, 0], origins[:2, :]
+
+
+def _planar_rp_build() -> tuple[Any, Any, Any, Any]:
+    import sympy as sp
+
+    q1, q2 = sp.symbols("q1 q2", real=True)
+    p = sp.Matrix([q2 * sp.cos(q1), q2 * sp.sin(q1)])
+    return (q1, q2), (), p, sp.Matrix.hstack(sp.zeros(2, 1), sp.zeros(2, 1), p)
+
+
+def _anthropomorphic_build() -> tuple[Any, Any, Any, Any]:
+    import sympy as sp
+
+    a2, a3 = sp.symbols("a2 a3", positive=True)
+    d1 = sp.Symbol("d1", real=True)
+    rows = [DHRow(alpha=sp.pi / 2, d=d1), DHRow(a=a2), DHRow(a=a3)]
+    return _dh_chain(rows, [a2, a3, d1])
 
 
 @functools.cache
@@ -352,17 +575,15 @@ def planar_2r() -> KinematicModel:
     >>> planar_2r().p.T
     Matrix([[l1*cos(q1) + l2*cos(q1 + q2), l1*sin(q1) + l2*sin(q1 + q2)]])
     """
-    l1, l2 = sp.symbols("l1 l2", positive=True)
-    chain = dh_model("planar 2R", [DHRow(a=l1), DHRow(a=l2)], [l1, l2])
-    return KinematicModel("planar 2R", chain.q, chain.params, chain.p[:2, 0], "RR", chain.origins[:2, :])
+    return KinematicModel("planar 2R", "RR", 2, ("l1", "l2"), _planar_2r_build, key="planar_2r")
 
 
 @functools.cache
 def planar_rp() -> KinematicModel:
     """The planar RP robot: a revolute joint ``q1`` about z, then a prismatic extension ``q2``.
 
-    ``q1`` is the angle of the prismatic axis from the x axis (not the DH
-    ``theta1``, which would differ by pi/2), so ``p = q2 (cos q1, sin q1)``.
+    ``q1`` is the angle of the prismatic axis from the x axis (not the DH ``theta1``, which would differ
+    by pi/2), so ``p = q2 (cos q1, sin q1)``.
 
     Examples
     --------
@@ -371,11 +592,7 @@ def planar_rp() -> KinematicModel:
     [-q2*sin(q1), cos(q1)],
     [ q2*cos(q1), sin(q1)]])
     """
-    q1, q2 = sp.symbols("q1 q2", real=True)
-    p = sp.ImmutableMatrix([q2 * sp.cos(q1), q2 * sp.sin(q1)])
-    return KinematicModel(
-        "planar RP", (q1, q2), (), p, "RP", sp.ImmutableMatrix.hstack(sp.zeros(2, 1), sp.zeros(2, 1), p)
-    )
+    return KinematicModel("planar RP", "RP", 2, (), _planar_rp_build, key="planar_rp")
 
 
 @functools.cache
@@ -387,21 +604,24 @@ def anthropomorphic_3r() -> KinematicModel:
     >>> anthropomorphic_3r().det_J
     -a2*a3*(a2*cos(q2) + a3*cos(q2 + q3))*sin(q3)
     """
-    a2, a3 = sp.symbols("a2 a3", positive=True)
-    d1 = sp.Symbol("d1", real=True)
-    rows = [DHRow(alpha=sp.pi / 2, d=d1), DHRow(a=a2), DHRow(a=a3)]
-    return dh_model("3R anthropomorphic", rows, [a2, a3, d1])
+    return KinematicModel("3R anthropomorphic", "RRR", 3, ("a2", "a3", "d1"), _anthropomorphic_build,
+                          key="anthropomorphic_3r")  # fmt: skip
+
+
+_register("planar_2r", planar_2r, point=True)
+_register("planar_rp", planar_rp, point=True)
+_register("anthropomorphic_3r", anthropomorphic_3r, point=True)
 
 
 def planar_2r_arm(l1: float, l2: float) -> Arm:
-    """A planar 2R arm with link lengths ``l1``, ``l2`` > 0 (m).
+    """A planar 2R arm with link lengths ``l1``, ``l2`` (m), each in the package's magnitude domain.
 
     Examples
     --------
     >>> planar_2r_arm(0.1492, 0.1905).p(np.radians([45.0, -60.0])).round(4).tolist()
     [0.2895, 0.0562]
     """
-    return Arm(planar_2r(), (v.positive(l1, "l1"), v.positive(l2, "l2")))
+    return Arm(planar_2r(), (v.magnitude(l1, "l1", "m"), v.magnitude(l2, "l2", "m")))
 
 
 def planar_rp_arm() -> Arm:
@@ -416,7 +636,7 @@ def planar_rp_arm() -> Arm:
 
 
 def anthropomorphic_arm(a2: float, a3: float, d1: float = 0.0) -> Arm:
-    """A 3R anthropomorphic arm with link lengths ``a2``, ``a3`` > 0 and shoulder height ``d1`` (m).
+    """A 3R anthropomorphic arm with link lengths ``a2``, ``a3`` and shoulder height ``d1`` (m).
 
     Examples
     --------
@@ -424,7 +644,10 @@ def anthropomorphic_arm(a2: float, a3: float, d1: float = 0.0) -> Arm:
     >>> arm.p([-np.pi / 2, 0.0, np.pi / 6]).round(4).tolist()
     [0.0, -2.366, 0.5]
     """
-    return Arm(anthropomorphic_3r(), (v.positive(a2, "a2"), v.positive(a3, "a3"), v.real(d1, "d1")))
+    return Arm(anthropomorphic_3r(), (v.magnitude(a2, "a2", "m"), v.magnitude(a3, "a3", "m"), v.real(d1, "d1")))
+
+
+# --------------------------------------------------------------------------- inverse kinematics
 
 
 @functools.cache
@@ -437,14 +660,16 @@ def rp_inverse_expression() -> tuple[tuple[sp.Symbol, sp.Symbol], sp.ImmutableMa
     >>> q.T
     Matrix([[atan2(p_y, p_x), sqrt(p_x**2 + p_y**2)]])
     """
+    import sympy as sp
+
     px, py = sp.symbols("p_x p_y", real=True)
     return (px, py), sp.ImmutableMatrix([sp.atan2(py, px), sp.sqrt(px**2 + py**2)])
 
 
-@functools.cache
-def _rp_inverse_fn():  # type: ignore[no-untyped-def]
+@formula("planar_rp.inverse")
+def _rp_inverse_formula() -> tuple[Any, Any]:
     syms, expr = rp_inverse_expression()
-    return vectorize(expr, syms)
+    return expr, syms
 
 
 def rp_inverse(p: ArrayLike) -> NDArray[np.float64]:
@@ -469,26 +694,38 @@ def rp_inverse(p: ArrayLike) -> NDArray[np.float64]:
     pa = v.batch(p, "p", 2)
     if np.any(np.hypot(pa[..., 0], pa[..., 1]) == 0.0):
         raise UnreachablePointError("p: the origin has no unique RP inverse (q1 undefined)")
-    return _rp_inverse_fn()(pa[..., 0], pa[..., 1])
+    return compiled("planar_rp.inverse")(pa[..., 0], pa[..., 1])
 
 
 @functools.cache
-def _anthropomorphic_inverse_fns():  # type: ignore[no-untyped-def]
+def _anthropomorphic_inverse_expressions() -> tuple[Any, Any, tuple[Any, ...]]:
+    import sympy as sp
+
     px, py, pz = sp.symbols("p_x p_y p_z", real=True)
     a2, a3, d1 = anthropomorphic_3r().params
     sig_s, sig_e = sp.symbols("sigma_s sigma_e")  # +1 or -1
     rho = sig_s * sp.sqrt(px**2 + py**2)  # horizontal coordinate in the arm's plane
     h = pz - d1
     c3 = (rho**2 + h**2 - a2**2 - a3**2) / (2 * a2 * a3)
-    # |1 - c3^2|: equal to 1 - c3^2 inside the shell; at its boundary, where
-    # rounding can push |c3| past 1, it keeps q3 finite (the boundary itself
-    # is checked beforehand and rejected when really outside)
+    # |1 - c3^2|: equal to 1 - c3^2 inside the shell; at its boundary, where rounding can push |c3| past 1,
+    # it keeps q3 finite (the boundary itself is checked beforehand and rejected when really outside)
     s3 = sig_e * sp.sqrt(sp.Abs(1 - c3**2))
     q1 = sp.atan2(sig_s * py, sig_s * px)
     q3 = sp.atan2(s3, c3)
     q2 = sp.atan2(h, rho) - sp.atan2(a3 * s3, a2 + a3 * c3)
-    args = (px, py, pz, a2, a3, d1, sig_s, sig_e)
-    return vectorize(c3, args), vectorize(sp.ImmutableMatrix([q1, q2, q3]), args)
+    return c3, sp.ImmutableMatrix([q1, q2, q3]), (px, py, pz, a2, a3, d1, sig_s, sig_e)
+
+
+@formula("anthropomorphic_3r.inverse_c3")
+def _anthropomorphic_c3_formula() -> tuple[Any, Any]:
+    c3, _, args = _anthropomorphic_inverse_expressions()
+    return c3, args
+
+
+@formula("anthropomorphic_3r.inverse")
+def _anthropomorphic_inverse_formula() -> tuple[Any, Any]:
+    _, q, args = _anthropomorphic_inverse_expressions()
+    return q, args
 
 
 def anthropomorphic_inverse(
@@ -502,11 +739,10 @@ def anthropomorphic_inverse(
 
     Four solutions exist for a regular point; the choice is explicit:
 
-    * ``shoulder="front"``: ``q1 = atan2(py, px)`` (the arm faces the point);
-      ``"back"``: ``q1 = atan2(-py, -px)`` (it reaches over the shoulder).
-    * ``elbow="down"``: ``sin q3 >= 0``; ``"up"``: ``sin q3 <= 0``.  With the
-      shoulder in front, ``sin q3 > 0`` puts the elbow below the line from the
-      shoulder to the end effector.
+    * ``shoulder="front"``: ``q1 = atan2(py, px)`` (the arm faces the point); ``"back"``:
+      ``q1 = atan2(-py, -px)`` (it reaches over the shoulder).
+    * ``elbow="down"``: ``sin q3 >= 0``; ``"up"``: ``sin q3 <= 0``.  With the shoulder in front,
+      ``sin q3 > 0`` puts the elbow below the line from the shoulder to the end effector.
 
     Parameters
     ----------
@@ -525,8 +761,8 @@ def anthropomorphic_inverse(
     Raises
     ------
     UnreachablePointError
-        If a point is outside the reachable shell ``|a2 - a3| <= r <= a2 + a3``
-        or on the axis of joint 1 (where ``q1`` is undefined).
+        If a point is outside the reachable shell ``|a2 - a3| <= r <= a2 + a3`` or on the axis of
+        joint 1 (where ``q1`` is undefined).
 
     Examples
     --------
@@ -540,16 +776,15 @@ def anthropomorphic_inverse(
     v.choice(shoulder, "shoulder", ("front", "back"))
     v.choice(elbow, "elbow", ("down", "up"))
     pa = v.batch(p, "p", 3)
-    c3_fn, q_fn = _anthropomorphic_inverse_fns()
     sig_s = 1.0 if shoulder == "front" else -1.0
     sig_e = 1.0 if elbow == "down" else -1.0
     cols = (pa[..., 0], pa[..., 1], pa[..., 2], *arm.values, sig_s, sig_e)
     if np.any(np.hypot(pa[..., 0], pa[..., 1]) == 0.0):
         raise UnreachablePointError("p: a point on the axis of joint 1 has no unique q1")
-    cos3 = c3_fn(*cols)
+    cos3 = compiled("anthropomorphic_3r.inverse_c3")(*cols)
     if np.any(np.abs(cos3) > 1.0 + 1e-12):
         a2, a3, _ = arm.values
         raise UnreachablePointError(
             f"p: outside the reachable shell {abs(a2 - a3):g} m <= |p - shoulder| <= {a2 + a3:g} m"
         )
-    return q_fn(*cols)
+    return compiled("anthropomorphic_3r.inverse")(*cols)

@@ -239,16 +239,17 @@ def joint_motion_figure(res: Ex2Result) -> Figure:
 @_styled
 def speed_limits_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
     """The speed each joint allows along the path, ``V_i / |q_i'(s)|``; the lower envelope is the optimum."""
-    tm = res.timing
-    s = np.linspace(0.0, res.path.L, 1201)
-    lim = tm.sdot_limits(s)
+    tm, path = res.timing, res.path
+    x = np.linspace(path.lo, path.hi, 1201)
+    s = x - path.lo
+    lim = tm.sdot_limits(x)
     fig, ax = _axes(ax, 7.0, 3.8)
     for i, col in enumerate((_BLUE, _ORANGE)):
         ax.plot(s, lim[:, i], color=col, label=f"joint {i + 1}: $V_{i + 1}/|q_{i + 1}'(s)|$")
-    ax.plot(s, tm.sdot_max(s), color="k", lw=2.5, alpha=0.35, label=r"$\dot s_{\max}(s)$ (used)")
+    ax.plot(s, tm.sdot_max(x), color="k", lw=2.5, alpha=0.35, label=r"$\dot s_{\max}(s)$ (used)")
     for lo, hi, j in zip(tm.breaks[:-1], tm.breaks[1:], tm.saturated, strict=True):
-        ax.axvspan(lo, hi, color=(_BLUE, _ORANGE)[j], alpha=0.08)
-    top = 3.0 * float(np.nanmax(tm.sdot_max(s)))
+        ax.axvspan(lo - path.lo, hi - path.lo, color=(_BLUE, _ORANGE)[j], alpha=0.08)
+    top = 3.0 * float(np.nanmax(tm.sdot_max(x)))
     ax.set(xlabel="s [m]", ylabel="speed [m/s]", ylim=(0, top), title="which joint limits the speed (shaded)")
     ax.legend(fontsize=8, loc="upper left")
     ax.grid(alpha=0.3)
@@ -309,7 +310,8 @@ def error_norm_figure(res: Ex3Result) -> Figure:
     """``|e(t)|`` with the required bound and the deadline."""
     fig, ax = _fig(7.0, 3.8)
     error_norm_axes(ax, {r"$\|e(t)\|$": res.run}, res.data.fraction, res.deadline, "error norm with the smallest gains")
-    ax.plot(res.deadline, res.e_ratio_at_deadline * np.linalg.norm(res.e0) * 1e3, "o", color=_BLUE)
+    if res.e_ratio_at_deadline is not None:
+        ax.plot(res.deadline, res.e_ratio_at_deadline * np.linalg.norm(res.e0) * 1e3, "o", color=_BLUE)
     return fig
 
 

@@ -1,31 +1,39 @@
 """Timing laws along a path.
 
-* :class:`TrapezoidalProfile` -- rest-to-rest bang-coast-bang speed profile
-  (triangular when the path is too short to reach ``v_max``), from one sympy
-  ``Piecewise``.
-* :func:`min_time_velocity_limited` -- the minimum-time traversal of a joint
-  path ``q(s)`` under joint velocity limits ``|qdot_i| <= V_i`` only, with
-  velocities allowed to switch instantly.  Since ``qdot_i = q_i'(s) sdot``, the
-  fastest admissible speed at ``s`` is ``sdot_max(s) = min_i V_i / |q_i'(s)|``
-  and, with no acceleration limit, travelling at it everywhere is optimal:
-  ``T = int_0^L ds / sdot_max(s) = int_0^L max_i |q_i'(s)| / V_i ds``.
-* :func:`rp_saturated_closed_form` -- for the planar RP robot moving on a line
-  with joint 1 at full speed, the closed forms ``q2(t)``, ``s(t)`` and their
-  derivatives, solved by sympy.
+* :class:`TrapezoidalProfile` -- rest-to-rest bang-coast-bang speed profile (triangular when the path is
+  too short to reach ``v_max``), from one sympy ``Piecewise``.
+* :func:`min_time_velocity_limited` -- the minimum-time traversal of a joint path ``q(x)`` under joint
+  velocity limits ``|qdot_i| <= V_i`` only, velocities allowed to switch instantly.  Since
+  ``qdot_i = q_i'(x) xdot``, the fastest admissible speed at ``x`` is ``xdot_max = min_i V_i / |q_i'(x)|``
+  and travelling at it everywhere is optimal.  Between two consecutive *switch points* (where the
+  saturated joint changes) the saturated joint ``j`` moves at its limit and monotonically, so that
+  piece takes exactly ``|q_j(b) - q_j(a)| / V_j``: the minimum time is a finite sum, with no quadrature
+  to miss a narrow feature of ``|q'|``.
+* :func:`rp_line_min_time` -- the same for the planar RP robot on a straight line, entirely in closed
+  form: the switch points and the time, from the line seen from the base
+  (:class:`~robotics_i.workspace.PolarLine`).
+* :func:`rp_saturated_closed_form` -- the motion of the RP robot on a line with joint 1 at full speed,
+  ``q2(t)``, ``s(t)`` and their derivatives, solved by sympy once, from symbols.
 """
 
 from __future__ import annotations
 
 import functools
 import itertools
+import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import sympy as sp
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
-from ._lambdify import vectorize
+from ._lambdify import compiled, formula, vectorize
+from .workspace import PolarLine
+
+if TYPE_CHECKING:
+    import sympy as sp
 
 __all__ = [
     "JointPath",
@@ -34,6 +42,9 @@ __all__ = [
     "TimedJointMotion",
     "TrapezoidalProfile",
     "min_time_velocity_limited",
+    "rp_line_min_time",
+    "rp_line_path",
+    "rp_line_switch_offset",
     "rp_saturated_closed_form",
     "trapezoid_expressions",
 ]
@@ -43,13 +54,12 @@ __all__ = [
 
 
 @functools.cache
-def trapezoid_expressions() -> dict[str, sp.Expr]:
+def trapezoid_expressions() -> dict[str, Any]:
     """Symbolic trapezoidal (and triangular) rest-to-rest profile.
 
-    Returns a dict with the symbols ``t, L, v_max, a_max``, the timing
-    quantities of both cases (``T_trap``, ``Ts_trap``, ``T_tri``, ``Ts_tri``,
-    ``v_tri``) and the profile ``s``, ``sdot``, ``sddot`` as ``Piecewise`` in
-    ``t`` with the symbols ``v_peak``, ``T_s`` (blend time) and ``T``.
+    Returns a dict with the symbols ``t, L, v_max, a_max``, the timing quantities of both cases
+    (``T_trap``, ``Ts_trap``, ``T_tri``, ``Ts_tri``, ``v_tri``) and the profile ``s``, ``sdot``,
+    ``sddot`` as ``Piecewise`` in ``t`` with the symbols ``v_peak``, ``T_s`` (blend time) and ``T``.
 
     Examples
     --------
@@ -57,6 +67,8 @@ def trapezoid_expressions() -> dict[str, sp.Expr]:
     >>> e["T_trap"]
     L/v_max + v_max/a_max
     """
+    import sympy as sp
+
     t = sp.Symbol("t", real=True)
     L, vm, am = sp.symbols("L v_max a_max", positive=True)
     vp, Ts, T = sp.symbols("v_peak T_s T", positive=True)
@@ -78,42 +90,41 @@ def trapezoid_expressions() -> dict[str, sp.Expr]:
     }  # fmt: skip
 
 
-@functools.cache
-def _timing_fns():  # type: ignore[no-untyped-def]
+_TIMING_KEYS = ("T_trap", "Ts_trap", "T_tri", "Ts_tri", "v_tri", "L_min_cruise")
+
+
+@formula("trapezoid.timing")
+def _trapezoid_timing_formula() -> tuple[Any, Any]:
     e = trapezoid_expressions()
-    args = (e["L"], e["v_max"], e["a_max"])
-    keys = ("T_trap", "Ts_trap", "T_tri", "Ts_tri", "v_tri", "L_min_cruise")
-    return {k: vectorize(e[k], args) for k in keys}
+    return [e[k] for k in _TIMING_KEYS], (e["L"], e["v_max"], e["a_max"])
 
 
-@functools.cache
-def _trapezoid_fns():  # type: ignore[no-untyped-def]
+@formula("trapezoid.profile")
+def _trapezoid_profile_formula() -> tuple[Any, Any]:
     e = trapezoid_expressions()
-    args = (e["t"], e["L"], e["a_max"], e["v_peak"], e["T_s"], e["T"])
-    return tuple(vectorize(e[k], args) for k in ("s", "sdot", "sddot"))
+    return [e["s"], e["sdot"], e["sddot"]], (e["t"], e["L"], e["a_max"], e["v_peak"], e["T_s"], e["T"])
 
 
-@functools.cache
-def _trapezoid_point_fn():  # type: ignore[no-untyped-def]
+@formula("trapezoid.point", kind="point")
+def _trapezoid_point_formula() -> tuple[Any, Any]:
     e = trapezoid_expressions()
-    args = (e["t"], e["L"], e["a_max"], e["v_peak"], e["T_s"], e["T"])
-    return sp.lambdify(args, (e["s"], e["sdot"]), modules="math", cse=True)
+    return [e["s"], e["sdot"]], (e["t"], e["L"], e["a_max"], e["v_peak"], e["T_s"], e["T"])
 
 
 @dataclass(frozen=True)
 class TrapezoidalProfile:
     """Rest-to-rest speed profile on a path of length ``L``.
 
-    Accelerates at ``a_max`` for the blend time ``T_s``, cruises at
-    ``v_peak``, decelerates at ``a_max``.  When ``L <= v_max^2 / a_max`` there
-    is no cruise: the profile is triangular with ``v_peak = sqrt(L a_max) <= v_max``.
+    Accelerates at ``a_max`` for the blend time ``T_s``, cruises at ``v_peak``, decelerates at ``a_max``.
+    When ``L <= v_max^2 / a_max`` there is no cruise: the profile is triangular with
+    ``v_peak = sqrt(L a_max) <= v_max``.
 
     Parameters
     ----------
     L : float
         Path length (m), > 0.
     v_max, a_max : float
-        Speed (m/s) and acceleration (m/s^2) bounds, > 0.
+        Speed (m/s) and acceleration (m/s^2) bounds, in the package's magnitude domain.
 
     Examples
     --------
@@ -131,29 +142,34 @@ class TrapezoidalProfile:
     v_peak: float = field(init=False)
 
     def __post_init__(self) -> None:
-        L = v.positive(self.L, "L")
-        vm = v.positive(self.v_max, "v_max")
-        am = v.positive(self.a_max, "a_max")
-        cruise = L > _timing_fns()["L_min_cruise"](L, vm, am)
-        case = ("T_trap", "Ts_trap") if cruise else ("T_tri", "Ts_tri")
-        fns = _timing_fns()
+        L = v.magnitude(self.L, "L", "m")
+        vm = v.magnitude(self.v_max, "v_max", "m/s")
+        am = v.magnitude(self.a_max, "a_max", "m/s^2")
+        T_trap, Ts_trap, T_tri, Ts_tri, v_tri, L_min = (float(x) for x in compiled("trapezoid.timing")(L, vm, am))
+        cruise = L > L_min
         values = {
             "L": L, "v_max": vm, "a_max": am,
             "kind": "trapezoidal" if cruise else "triangular",
-            "T": float(fns[case[0]](L, vm, am)),
-            "T_s": float(fns[case[1]](L, vm, am)),
-            "v_peak": vm if cruise else float(fns["v_tri"](L, vm, am)),
+            "T": T_trap if cruise else T_tri,
+            "T_s": Ts_trap if cruise else Ts_tri,
+            "v_peak": vm if cruise else v_tri,
         }  # fmt: skip
         for name, val in values.items():
             object.__setattr__(self, name, val)
 
+    @property
+    def L_min_cruise(self) -> float:
+        """``v_max^2 / a_max``: the shortest path with a cruise phase (m)."""
+        return float(compiled("trapezoid.timing")(self.L, self.v_max, self.a_max)[5])
+
     def _eval(self, k: int, t: ArrayLike) -> NDArray[np.float64]:
         ta = v.samples(t, "t")
-        return _trapezoid_fns()[k](ta, self.L, self.a_max, self.v_peak, self.T_s, self.T)
+        return compiled("trapezoid.profile")(ta, self.L, self.a_max, self.v_peak, self.T_s, self.T)[..., k]
 
     def s_sdot_at(self, t: float) -> tuple[float, float]:
         """``(s(t), sdot(t))`` at one instant, without input checks (for inner loops)."""
-        return _trapezoid_point_fn()(float(t), self.L, self.a_max, self.v_peak, self.T_s, self.T)
+        s, sdot = compiled("trapezoid.point")(float(t), self.L, self.a_max, self.v_peak, self.T_s, self.T)
+        return s, sdot
 
     def s(self, t: ArrayLike) -> NDArray[np.float64]:
         """Arc length ``s(t)`` (m); 0 before the start and ``L`` after the end."""
@@ -168,56 +184,90 @@ class TrapezoidalProfile:
         return self._eval(2, t)
 
 
-# --------------------------------------------------------------- velocity-limited timing
+# --------------------------------------------------------------------------- joint paths
 
 
-@dataclass(frozen=True)
 class JointPath:
-    """A joint path ``q(s)``, ``s`` in ``[0, L]``, given symbolically.
+    """A joint path ``q(x)`` over an interval ``[lo, hi]`` of a path parameter ``x`` (m of arc length).
+
+    Made either from a sympy expression (``JointPath(s, q, L)``: ``x = s`` in ``[0, L]``) or, for the
+    package's own paths, from a registered formula evaluated with constants (:func:`rp_line_path`).
+    The arc length from the start of the path is ``x - lo``.
 
     Parameters
     ----------
     s : sympy.Symbol
-        The path parameter (arc length of the Cartesian path, m).
-    q : sympy.ImmutableMatrix
+        The path parameter.
+    q : sympy matrix
         Joint coordinates as functions of ``s``, a column.
     L : float
-        Path length, > 0.
+        Path length, > 0 (the interval is ``[0, L]``).
 
     Examples
     --------
     >>> import sympy as sp
     >>> s = sp.Symbol("s")
-    >>> JointPath(s, sp.ImmutableMatrix([s, s**2]), 1.0).dq_ds
+    >>> path = JointPath(s, sp.Matrix([s, s**2]), 1.0)
+    >>> path.dq_ds
     Matrix([
     [  1],
     [2*s]])
+    >>> path.dq_of(0.5).tolist()
+    [1.0, 1.0]
     """
 
-    s: sp.Symbol
-    q: sp.ImmutableMatrix
-    L: float
+    def __init__(self, s: sp.Symbol, q: Any, L: float) -> None:
+        import sympy as sp
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "L", v.positive(self.L, "L"))
-        object.__setattr__(self, "q", sp.ImmutableMatrix(self.q))
+        self.lo, self.hi = 0.0, v.positive(L, "L")
+        qm = sp.ImmutableMatrix(q)
+        self.n = qm.shape[0]
+        self._sym: Callable[[], tuple[Any, Any]] = lambda: (s, qm)
+        self._fns: Callable[[], tuple[Callable[..., Any], Callable[..., Any]]] = functools.cache(
+            lambda: (vectorize(qm, [s]), vectorize(qm.diff(s), [s]))
+        )
+        self._constants: tuple[float, ...] = ()
+
+    @classmethod
+    def from_formula(cls, key: str, n: int, constants: tuple[float, ...], lo: float, hi: float,
+                     symbolic: Callable[[], tuple[Any, Any]]) -> JointPath:  # fmt: skip
+        """A path whose ``q`` and ``q'`` are the registered formulas ``key.q``, ``key.dq`` of ``(x, *constants)``."""
+        self = cls.__new__(cls)
+        self.lo, self.hi, self.n, self._constants = lo, hi, n, constants
+        self._sym = symbolic
+        self._fns = lambda: (compiled(f"{key}.q"), compiled(f"{key}.dq"))
+        return self
+
+    @property
+    def L(self) -> float:
+        """Path length ``hi - lo`` (m)."""
+        return self.hi - self.lo
+
+    @property
+    def s(self) -> sp.Symbol:
+        """The path parameter's symbol."""
+        return self._sym()[0]
+
+    @property
+    def q(self) -> sp.ImmutableMatrix:
+        """``q(x)`` as a sympy column."""
+        return self._sym()[1]
 
     @property
     def dq_ds(self) -> sp.ImmutableMatrix:
-        """``q'(s)``."""
-        return sp.ImmutableMatrix(self.q.diff(self.s))
+        """``q'(x)``."""
+        import sympy as sp
 
-    @functools.cached_property
-    def _fns(self):  # type: ignore[no-untyped-def]
-        return vectorize(self.q, [self.s]), vectorize(self.dq_ds, [self.s])
+        s, q = self._sym()
+        return sp.ImmutableMatrix(q.diff(s))
 
-    def q_of(self, s: ArrayLike) -> NDArray[np.float64]:
-        """``q(s)``, shape ``(..., n)``."""
-        return self._fns[0](v.samples(s, "s"))
+    def q_of(self, x: ArrayLike) -> NDArray[np.float64]:
+        """``q(x)``, shape ``(..., n)``."""
+        return self._fns()[0](v.samples(x, "x"), *self._constants)
 
-    def dq_of(self, s: ArrayLike) -> NDArray[np.float64]:
-        """``q'(s)``, shape ``(..., n)``."""
-        return self._fns[1](v.samples(s, "s"))
+    def dq_of(self, x: ArrayLike) -> NDArray[np.float64]:
+        """``q'(x)``, shape ``(..., n)``."""
+        return self._fns()[1](v.samples(x, "x"), *self._constants)
 
 
 @dataclass(frozen=True)
@@ -228,13 +278,16 @@ class TimedJointMotion:
     ----------
     t : ndarray, shape (N,)
         Time (s).
+    x : ndarray, shape (N,)
+        Path parameter.
     s, sdot : ndarray, shape (N,)
-        Path parameter (m) and its speed (m/s).
+        Arc length from the start (m) and the path speed (m/s).
     q, qdot : ndarray, shape (N, n)
         Joint positions and velocities.
     """
 
     t: NDArray[np.float64]
+    x: NDArray[np.float64]
     s: NDArray[np.float64]
     sdot: NDArray[np.float64]
     q: NDArray[np.float64]
@@ -245,6 +298,9 @@ class TimedJointMotion:
 class MinTimeResult:
     """Minimum-time traversal of a joint path under joint velocity limits.
 
+    The path is cut into *pieces* at the switch points; on each piece one joint is saturated and moves
+    monotonically, so the piece takes ``|Delta q_j| / V_j`` exactly.
+
     Attributes
     ----------
     path : JointPath
@@ -253,13 +309,14 @@ class MinTimeResult:
     T : float
         Minimum motion time (s).
     breaks : ndarray
-        Path parameters where the saturated joint changes or a ``q_i'``
-        vanishes, with 0 and ``L``.
+        Piece boundaries (path parameter), the two ends included.
     saturated : tuple of int
-        For each interval between consecutive ``breaks``, the joint at its
-        limit (0-based).
-    saturated_fraction : ndarray
-        Per joint, the fraction of the path length on which it is saturated.
+        The saturated joint (0-based) on each piece.
+    t_breaks : ndarray
+        Time at each break (s).
+    stationary : tuple of (int, float)
+        ``(i, x)`` where joint ``i``'s velocity vanishes inside the path (``q_i'(x) = 0``), e.g. the
+        point E of the exam where the prismatic joint reverses.
     """
 
     path: JointPath
@@ -267,56 +324,154 @@ class MinTimeResult:
     T: float
     breaks: NDArray[np.float64]
     saturated: tuple[int, ...]
-    saturated_fraction: NDArray[np.float64]
-    _t_nodes: NDArray[np.float64]
-    _s_nodes: NDArray[np.float64]
+    t_breaks: NDArray[np.float64]
+    stationary: tuple[tuple[int, float], ...]
 
-    def sdot_max(self, s: ArrayLike) -> NDArray[np.float64]:
-        """``min_i V_i / |q_i'(s)|`` (m/s; inf where no joint moves)."""
-        return _sdot_max(self.path, self.V, v.samples(s, "s"))
+    @property
+    def switch_points(self) -> NDArray[np.float64]:
+        """Path parameters where the saturated joint changes."""
+        keep = [k for k in range(1, len(self.saturated)) if self.saturated[k] != self.saturated[k - 1]]
+        return self.breaks[keep]
 
-    def sdot_limits(self, s: ArrayLike) -> NDArray[np.float64]:
-        """Per-joint speed bounds ``V_i / |q_i'(s)|``, shape ``(..., n)``."""
+    @property
+    def saturated_fraction(self) -> NDArray[np.float64]:
+        """Per joint, the fraction of the path length on which it is saturated."""
+        out = np.zeros(self.V.size)
+        for j, a, b in zip(self.saturated, self.breaks[:-1], self.breaks[1:], strict=True):
+            out[j] += (b - a) / self.path.L
+        return out
+
+    @property
+    def saturated_time_fraction(self) -> NDArray[np.float64]:
+        """Per joint, the fraction of the motion time during which it is saturated."""
+        out = np.zeros(self.V.size)
+        for j, dt in zip(self.saturated, np.diff(self.t_breaks), strict=True):
+            out[j] += dt / self.T if self.T > 0 else 0.0
+        return out
+
+    def sdot_limits(self, x: ArrayLike) -> NDArray[np.float64]:
+        """Per-joint speed bounds ``V_i / |q_i'(x)|``, shape ``(..., n)`` (inf where a joint does not move)."""
         with np.errstate(divide="ignore"):
-            return 1.0 / _ratios(self.path, self.V, v.samples(s, "s"))
+            return self.V / np.abs(self.path.dq_of(x))
+
+    def sdot_max(self, x: ArrayLike) -> NDArray[np.float64]:
+        """``min_i V_i / |q_i'(x)|`` (m/s)."""
+        return np.min(self.sdot_limits(x), axis=-1)
 
     def sample(self, t: ArrayLike) -> TimedJointMotion:
-        """The optimal motion at times ``t`` (s) in ``[0, T]`` (rounding just outside is clipped)."""
+        """The optimal motion at times ``t`` (s) in ``[0, T]``.
+
+        On each piece the saturated joint moves at its limit, ``q_j(t) = q_j(t_k) +- V_j (t - t_k)``
+        (exact); the path parameter where it has that value is found by bisection (``q_j`` is monotonic
+        on the piece), and the other joints and the speeds follow from it.
+        """
         ta = v.samples(t, "t")
         if ta.ndim != 1:
             raise v.InvalidParameterError("t", f"must be a 1-D array of times, got shape {ta.shape}")
-        if np.any(ta < -1e-12) or np.any(ta > self.T * (1 + 1e-12)):
+        if np.any(ta < 0.0) or np.any(ta > self.T * (1 + 4 * np.finfo(float).eps)):
             raise v.InvalidParameterError("t", f"must lie in [0, T] = [0, {self.T:.6g}] s")
-        s = self._s_of_t(np.clip(ta, 0.0, self.T))
-        sdot = self.sdot_max(s)
-        q = self.path.q_of(s)
-        qdot = self.path.dq_of(s) * sdot[:, None]
-        return TimedJointMotion(ta, s, sdot, q, qdot)
+        ta_c = np.minimum(ta, self.T)
+        k = np.clip(np.searchsorted(self.t_breaks, ta_c, side="right") - 1, 0, len(self.saturated) - 1)
+        j = np.asarray(self.saturated)[k]
+        a, b = self.breaks[k], self.breaks[k + 1]
+        rows = np.arange(ta.size)
+        qa, qb = self.path.q_of(a)[rows, j], self.path.q_of(b)[rows, j]
+        sign = np.sign(qb - qa)
+        target = qa + sign * self.V[j] * (ta_c - self.t_breaks[k])
+        lo, hi = _ordered(a), _ordered(b)
+        for _ in range(64):  # bisection over the floats themselves: to one unit in the last place, at any scale
+            mid = lo // 2 + hi // 2 + (lo % 2 + hi % 2) // 2
+            below = sign * (self.path.q_of(_unordered(mid))[rows, j] - target) < 0
+            lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+        x = _unordered(lo)
+        q = self.path.q_of(x)
+        q[rows, j] = np.where(sign != 0, target, q[rows, j])
+        dq = self.path.dq_of(x)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            sdot = np.where(sign != 0, self.V[j] / np.abs(dq[rows, j]), np.inf)
+        qdot = dq * sdot[:, None]
+        qdot[rows, j] = sign * self.V[j]
+        return TimedJointMotion(ta, x, x - self.path.lo, sdot, q, qdot)
 
-    def _s_of_t(self, t: NDArray[np.float64]) -> NDArray[np.float64]:
-        from scipy import interpolate  # scipy is imported on first use, not with the package
 
-        spline = interpolate.CubicHermiteSpline(self._t_nodes, self._s_nodes, self.sdot_max(self._s_nodes))
-        return np.clip(spline(t), 0.0, self.path.L)
+_SIGN = np.int64(-0x8000000000000000)
 
 
-def _ratios(path: JointPath, V: NDArray[np.float64], s: ArrayLike) -> NDArray[np.float64]:
-    """``|q_i'(s)| / V_i``: the time per unit of path each joint needs at its limit, shape ``(..., n)``."""
-    return np.abs(path.dq_of(s)) / V
+def _ordered(x: NDArray[np.float64]) -> NDArray[np.int64]:
+    """Integers in the order of the floats ``x`` (consecutive floats, consecutive integers)."""
+    i = np.ascontiguousarray(x, dtype=np.float64).view(np.int64)
+    return np.where(i < 0, _SIGN - i, i)
 
 
-def _sdot_max(path: JointPath, V: NDArray[np.float64], s: NDArray[np.float64]) -> NDArray[np.float64]:
-    with np.errstate(divide="ignore"):
-        return 1.0 / np.max(_ratios(path, V, s), axis=-1)
+def _unordered(k: NDArray[np.int64]) -> NDArray[np.float64]:
+    """The inverse of :func:`_ordered`."""
+    return np.where(k < 0, _SIGN - k, k).astype(np.int64).view(np.float64)
 
 
-def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 2001) -> MinTimeResult:
+def _roots(fun: Callable[[float], float], grid: NDArray[np.float64], vals: NDArray[np.float64]) -> list[float]:
+    """Roots of ``fun`` bracketed by sign changes of its samples ``vals`` on ``grid``."""
+    from scipy import optimize
+
+    zero = vals == 0.0
+    isolated = zero & ~(np.concatenate([[False], zero[:-1]]) & np.concatenate([zero[1:], [False]]))
+    if zero.all():  # identically zero (a joint that never moves): no isolated root
+        return []
+    out = [float(x) for x in grid[isolated]]
+    idx = np.flatnonzero(vals[:-1] * vals[1:] < 0)
+    out += [optimize.brentq(fun, grid[k], grid[k + 1], xtol=1e-300, rtol=1e-15) for k in idx]
+    return out
+
+
+def _pieces(path: JointPath, V: NDArray[np.float64], grid: NDArray[np.float64]) -> tuple[list[float], list[int]]:
+    """Breaks (zeros of each ``q_i'``, switches of the saturated joint) found on ``grid``; the saturated joints."""
+
+    def ratios(x: ArrayLike) -> NDArray[np.float64]:
+        return np.abs(path.dq_of(x)) / V
+
+    n = V.size
+    found = [float(grid[0]), float(grid[-1])]
+    dq = path.dq_of(grid)
+    for i in range(n):
+        found += _roots(lambda x, i=i: float(path.dq_of(x)[i]), grid, dq[:, i])
+    r = ratios(grid)
+    for i in range(n):
+        for j in range(i + 1, n):
+            found += _roots(lambda x, i=i, j=j: float(np.subtract(*ratios(x)[[i, j]])), grid, r[:, i] - r[:, j])
+    b = np.unique(np.clip(found, grid[0], grid[-1]))
+    b = b[np.concatenate([[True], np.diff(b) > 1e-13 * (grid[-1] - grid[0])])]
+    b[-1] = grid[-1]
+    sat = [int(k) for k in np.argmax(ratios(0.5 * (b[:-1] + b[1:])), axis=-1)]
+    return [float(x) for x in b], sat
+
+
+def _impossible_cells(path: JointPath, V: NDArray[np.float64], grid: NDArray[np.float64], breaks: list[float],
+                      sat: list[int]) -> list[tuple[float, float]]:  # fmt: skip
+    """Cells of the grid (cut at the breaks) on which another joint travels longer than the saturated one.
+
+    If joint ``j`` is saturated on a whole cell, every other joint's own motion there takes at most as long
+    (``|Delta q_i| / V_i <= int |q_i'| / V_i <= int |q_j'| / V_j = |Delta q_j| / V_j``); a cell that breaks
+    this holds a switch the grid did not bracket.
+    """
+    x = np.unique(np.concatenate([grid, breaks]))
+    q = path.q_of(x)
+    travel = np.abs(np.diff(q, axis=0)) / V
+    k = np.clip(np.searchsorted(breaks, 0.5 * (x[:-1] + x[1:]), side="right") - 1, 0, len(sat) - 1)
+    j = np.asarray(sat)[k]
+    own = travel[np.arange(len(j)), j]
+    bad = np.any(travel > own[:, None] * (1 + 1e-9) + 1e-300, axis=1)
+    return [(float(x[c]), float(x[c + 1])) for c in np.flatnonzero(bad)]
+
+
+def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 2001,
+                              known_breaks: ArrayLike = ()) -> MinTimeResult:  # fmt: skip
     """Minimum-time motion along ``path`` with ``|qdot_i| <= V_i`` (velocity limits only).
 
-    The optimal speed is ``sdot_max(s)``; ``T`` is the integral of its
-    inverse, computed by adaptive quadrature on each interval between the
-    breaks (switches of the saturated joint, zeros of some ``q_i'``), which are
-    bracketed on a grid of ``n_grid`` points and refined by Brent's method.
+    The breaks (zeros of each ``q_i'`` and switches of the saturated joint) are bracketed on a grid of
+    ``n_grid`` points (with ``known_breaks`` added) and refined by Brent's method; each piece then takes
+    ``|Delta q_j| / V_j`` exactly.  A grid cell on which another joint's own motion would take longer than
+    the saturated one's (impossible if that joint is saturated throughout) holds a switch the grid missed;
+    such cells are refined until none is left.  A switch pair narrower than the grid whose effect stays
+    below that test can still be missed: give it as ``known_breaks`` when it is known.
 
     Parameters
     ----------
@@ -325,6 +480,8 @@ def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 20
         Velocity limits, each > 0 (rad/s or m/s).
     n_grid : int
         Grid used to bracket the breaks (>= 10).
+    known_breaks : array_like
+        Path parameters known to be breaks (e.g. the point of a line nearest to the base).
 
     Returns
     -------
@@ -334,160 +491,315 @@ def min_time_velocity_limited(path: JointPath, V: ArrayLike, *, n_grid: int = 20
     --------
     >>> import sympy as sp
     >>> s = sp.Symbol("s")
-    >>> res = min_time_velocity_limited(JointPath(s, sp.ImmutableMatrix([s, 2 * s]), 1.0), [1.0, 1.0])
-    >>> round(res.T, 12), res.saturated
+    >>> res = min_time_velocity_limited(JointPath(s, sp.Matrix([s, 2 * s]), 1.0), [1.0, 1.0])
+    >>> float(res.T), res.saturated
     (2.0, (1,))
     """
-    from scipy import integrate
-
     if not isinstance(path, JointPath):
         raise v.InvalidParameterError("path", f"must be a JointPath, got {type(path).__name__}")
-    n = path.q.shape[0]
-    Va = v.vector(V, "V", n)
+    Va = v.vector(V, "V", path.n)
     if np.any(Va <= 0):
         raise v.InvalidParameterError("V", f"each velocity limit must be > 0, got {Va.tolist()}")
     n_grid = v.positive_int(n_grid, "n_grid")
     if n_grid < 10:
         raise v.InvalidParameterError("n_grid", f"must be >= 10, got {n_grid}")
-    L = path.L
+    hints = np.atleast_1d(v.samples(known_breaks, "known_breaks"))
+    grid = np.unique(np.concatenate([np.linspace(path.lo, path.hi, n_grid),
+                                     hints[(hints > path.lo) & (hints < path.hi)]]))  # fmt: skip
+    for _ in range(30):
+        breaks, sat = _pieces(path, Va, grid)
+        bad = _impossible_cells(path, Va, grid, breaks, sat)
+        if not bad:
+            break
+        grid = np.unique(np.concatenate([grid, *(np.linspace(a, b, 64) for a, b in bad)]))
+    else:
+        raise v.InvalidParameterError("path", "has a switch of the saturated joint narrower than the grid can resolve")
+    q = path.q_of(np.array(breaks))
+    keep = [0]  # merge neighbours with the same saturated joint moving the same way (a zero of another joint)
+    for k in range(1, len(sat)):
+        j = sat[k]
+        same = j == sat[k - 1] and np.sign(q[k + 1, j] - q[k, j]) == np.sign(q[k, j] - q[keep[-1], j])
+        if not same:
+            keep.append(k)
+    b = np.array([breaks[k] for k in keep] + [breaks[-1]])
+    sat = [sat[k] for k in keep]
+    q = path.q_of(b)
+    dt = np.array([abs(q[k + 1, j] - q[k, j]) / Va[j] for k, j in enumerate(sat)])
+    stationary = _stationary(path, grid)
+    return MinTimeResult(path, Va, float(dt.sum()), b, tuple(sat), np.concatenate([[0.0], np.cumsum(dt)]), stationary)
 
-    def ratios(s: ArrayLike) -> NDArray[np.float64]:
-        return _ratios(path, Va, s)
 
-    def g(s: float) -> float:
-        return float(np.max(ratios(s)))
-
-    grid = np.linspace(0.0, L, n_grid)
-    breaks = [0.0, L]
-    # zeros of each q_i' (kinks of |q_i'|)
+def _stationary(path: JointPath, grid: NDArray[np.float64]) -> tuple[tuple[int, float], ...]:
     dq = path.dq_of(grid)
-    for i in range(n):
-        breaks += _roots(lambda x, i=i: float(path.dq_of(x)[i]), grid, dq[:, i])
-    # switches of the saturated joint
-    r = ratios(grid)
-    for i in range(n):
-        for j in range(i + 1, n):
-            diff = r[:, i] - r[:, j]
-            breaks += _roots(lambda x, i=i, j=j: float(np.subtract(*ratios(x)[[i, j]])), grid, diff)
-    b = np.unique(np.clip(breaks, 0.0, L))
-    b = b[np.concatenate([[True], np.diff(b) > 1e-12 * L])]
-    pieces = [integrate.quad(g, lo, hi, epsabs=1e-13, epsrel=1e-12, limit=200)[0] for lo, hi in itertools.pairwise(b)]
-    T = float(np.sum(pieces))
-    mids = 0.5 * (b[:-1] + b[1:])
-    sat = tuple(int(k) for k in np.argmax(ratios(mids), axis=-1))
-    frac = np.zeros(n)
-    for k, (lo, hi) in zip(sat, itertools.pairwise(b), strict=True):
-        frac[k] += (hi - lo) / L
-    # time at dense nodes, for s(t): Gauss-Legendre on each sub-interval
-    s_nodes = np.unique(np.concatenate([grid, b]))
-    x, w = np.polynomial.legendre.leggauss(8)
-    lo, hi = s_nodes[:-1], s_nodes[1:]
-    pts = 0.5 * (hi - lo)[:, None] * (x + 1.0) + lo[:, None]
-    dt = 0.5 * (hi - lo) * (np.max(ratios(pts), axis=-1) @ w)
-    t_nodes = np.concatenate([[0.0], np.cumsum(dt)])
-    t_nodes *= T / t_nodes[-1]  # quadrature total is the reference
-    return MinTimeResult(path, Va, T, b, sat, frac, t_nodes, s_nodes)
+    out = []
+    for i in range(path.n):
+        for x in _roots(lambda x, i=i: float(path.dq_of(x)[i]), grid, dq[:, i]):
+            if path.lo < x < path.hi:
+                out.append((i, x))
+    return tuple(out)
 
 
-def _roots(fun, grid: NDArray[np.float64], vals: NDArray[np.float64]) -> list[float]:  # type: ignore[no-untyped-def]
-    """Roots of ``fun`` bracketed by sign changes of its samples ``vals`` on ``grid``."""
-    from scipy import optimize
-
-    out = [float(x) for x, y in zip(grid, vals, strict=True) if y == 0.0]
-    idx = np.flatnonzero(vals[:-1] * vals[1:] < 0)
-    out += [optimize.brentq(fun, grid[k], grid[k + 1], xtol=1e-15) for k in idx]
-    return out
+# --------------------------------------------------------------------------- the RP robot on a line
 
 
-# ------------------------------------------------------------- RP closed-form solution
+@functools.cache
+def _rp_line_expressions() -> tuple[Any, Any, tuple[Any, ...]]:
+    import sympy as sp
+
+    x = sp.Symbol("x", real=True)
+    h = sp.Symbol("h", nonnegative=True)
+    psi, sigma = sp.symbols("psi sigma", real=True)
+    q = sp.ImmutableMatrix([psi + sigma * sp.atan2(x, h), sp.sqrt(h**2 + x**2)])
+    return x, q, (x, h, psi, sigma)
 
 
-@dataclass(frozen=True)
+@formula("rp_line.q")
+def _rp_line_q_formula() -> tuple[Any, Any]:
+    _, q, args = _rp_line_expressions()
+    return q, args
+
+
+@formula("rp_line.dq")
+def _rp_line_dq_formula() -> tuple[Any, Any]:
+    import sympy as sp
+
+    x, q, args = _rp_line_expressions()
+    return sp.simplify(q.diff(x)), args
+
+
+def rp_line_path(line: PolarLine) -> JointPath:
+    """The joint path of the RP robot along ``line``, parametrised by the distance ``x`` from the foot.
+
+    Examples
+    --------
+    >>> from robotics_i.workspace import polar_line
+    >>> path = rp_line_path(polar_line(1.0, 0.0, 1.0, np.pi / 2))
+    >>> path.q_of(path.hi).round(6).tolist()
+    [1.570796, 1.0]
+    """
+
+    def symbolic() -> tuple[Any, Any]:
+        x, q, (_, h, psi, sigma) = _rp_line_expressions()
+        return x, q.subs({h: line.h, psi: line.psi, sigma: line.sigma})
+
+    return JointPath.from_formula("rp_line", 2, (line.h, line.psi, float(line.sigma)), line.x_A, line.x_B, symbolic)
+
+
+def rp_line_switch_offset(h: float, k: float) -> float:
+    """Distance ``x*`` from the foot at which joints 1 and 2 allow the same speed on an RP line.
+
+    Solves ``|q1'(x)| / V1 = |q2'(x)| / V2``, that is ``h k = |x| sqrt(h^2 + x^2)`` with ``k = V2 / V1``
+    (m), whose root is ``x*^2 = 2 h k^2 / (h + sqrt(h^2 + 4 k^2))``; joint 1 is the saturated joint
+    for ``|x| < x*``, joint 2 beyond.  Written in two forms so that no square overflows or underflows.
+
+    Examples
+    --------
+    >>> x = rp_line_switch_offset(0.5, 1.5 / np.radians(40))
+    >>> bool(abs(0.5 * 1.5 / np.radians(40) - x * np.hypot(0.5, x)) < 1e-12)
+    True
+    """
+    if h <= 0.0:
+        return 0.0
+    rho = h / k
+    if rho <= 1.0:
+        return math.sqrt(h) * math.sqrt(2.0 * k / (rho + math.sqrt(rho * rho + 4.0)))
+    c = k / h
+    return k * math.sqrt(2.0 / (1.0 + math.sqrt(1.0 + 4.0 * c * c)))
+
+
+def _atan_diff(a: float, b: float, h: float) -> float:
+    """``atan2(b, h) - atan2(a, h)`` for ``h > 0`` without cancellation."""
+    return math.atan2((b - a) * h, h * h + a * b)
+
+
+def rp_line_min_time(line: PolarLine, V: ArrayLike) -> MinTimeResult:
+    """Minimum-time motion of the RP robot along ``line`` with ``|q1dot| <= V1``, ``|q2dot| <= V2``, in closed form.
+
+    Along a line ``|q1'|/V1 - |q2'|/V2`` decreases strictly with the distance ``|x|`` from the foot, so
+    joint 1 is saturated for ``|x| < x*`` (:func:`rp_line_switch_offset`) and joint 2 beyond; on each
+    piece the saturated joint moves monotonically, and the time of a piece is
+    ``|Delta q1| / V1 = |atan2(b, h) - atan2(a, h)| / V1`` or ``|Delta q2| / V2``.
+
+    Parameters
+    ----------
+    line : PolarLine
+        The path seen from the base (:func:`robotics_i.workspace.polar_line`).
+    V : array_like, shape (2,)
+        Velocity limits (rad/s, m/s).
+
+    Examples
+    --------
+    >>> from robotics_i.workspace import polar_line
+    >>> res = rp_line_min_time(polar_line(1.0, 0.0, 1.0, 2 * np.pi / 3), [np.radians(40), 1.5])
+    >>> round(res.T, 12), res.saturated
+    (3.0, (0,))
+    """
+    Va = v.vector(V, "V", 2)
+    if np.any(Va <= 0):
+        raise v.InvalidParameterError("V", f"both velocity limits must be > 0, got {Va.tolist()}")
+    h, a, b = line.h, line.x_A, line.x_B
+    xs = rp_line_switch_offset(h, float(Va[1] / Va[0]))
+    cuts = [x for x in (-xs, xs) if a < x < b]
+    breaks = [a, *cuts, b]
+    sat, dt = [], []
+    for lo, hi in itertools.pairwise(breaks):
+        mid = 0.5 * (lo + hi)
+        j = 0 if h > 0.0 and abs(mid) < xs else 1
+        if j == 0:
+            dt.append(abs(_atan_diff(lo, hi, h)) / Va[0])
+        else:
+            dt.append(abs(hi - lo) * abs(hi + lo) / (math.hypot(h, hi) + math.hypot(h, lo)) / Va[1])
+        sat.append(j)
+    stationary = ((1, 0.0),) if a < 0.0 < b else ()
+    t_breaks = np.concatenate([[0.0], np.cumsum(dt)])
+    return MinTimeResult(
+        rp_line_path(line), Va, float(t_breaks[-1]), np.array(breaks), tuple(sat), t_breaks, stationary
+    )
+
+
+# --------------------------------------------------------------------------- RP closed-form motion
+
+
+@functools.cache
+def _rp_closed_form_expressions() -> tuple[dict[str, Any], tuple[Any, ...]]:
+    """``q1, q2, s, q2dot, sdot`` of ``t`` for joint 1 at constant speed on the line ``A + u s``, by sympy."""
+    import sympy as sp
+
+    t = sp.Symbol("t", nonnegative=True)
+    Ax, Ay, ux, uy, q1A = sp.symbols("A_x A_y u_x u_y q_1A", real=True)
+    V1 = sp.Symbol("V_1", positive=True)
+    sigma = sp.Symbol("sigma", real=True)
+    q2, s = sp.symbols("q_2 s", real=True)
+    q1 = q1A + sigma * V1 * t
+    sol = sp.solve([q2 * sp.cos(q1) - (Ax + ux * s), q2 * sp.sin(q1) - (Ay + uy * s)], [q2, s], dict=True)[0]
+    q2t, st = sp.simplify(sol[q2]), sp.simplify(sol[s])
+    exprs = {"q1": q1, "q2": q2t, "s": st, "q2dot": sp.simplify(q2t.diff(t)), "sdot": sp.simplify(st.diff(t))}
+    return exprs, (t, Ax, Ay, ux, uy, V1, q1A, sigma)
+
+
+_RP_CF_NAMES = ("q1", "q2", "s", "q2dot", "sdot")
+
+
+@formula("rp_closed_form")
+def _rp_closed_form_formula() -> tuple[Any, Any]:
+    exprs, args = _rp_closed_form_expressions()
+    return [exprs[k] for k in _RP_CF_NAMES], args
+
+
+@dataclass(frozen=True, eq=False)
 class RPClosedForm:
-    """Closed-form timing of the RP robot on a line with joint 1 at constant speed.
+    """Closed-form motion of the RP robot on a line ``A -> B`` with joint 1 at constant speed ``V1``.
 
-    With ``q1(t) = q1(0) + sigma V1 t`` (``sigma`` the sign of the motion),
-    equating ``q2 (cos q1, sin q1)`` with ``A + u s`` gives a linear system
-    in ``(q2, s)`` solved by sympy; its time derivatives follow.
+    With ``q1(t) = q1(A) + sigma V1 t`` (``sigma`` the sense of the motion), equating
+    ``q2 (cos q1, sin q1)`` with ``A + u s`` gives a linear system in ``(q2, s)``, solved by sympy once
+    with symbols for ``A``, ``u``, ``V1``; its time derivatives follow.  The expressions of this motion
+    (:attr:`q2`, :attr:`s`, ...) substitute the given data: exact numbers (sympy) give exact formulas.
 
     Attributes
     ----------
-    t : sympy.Symbol
-    q1, q2, s, q2dot, sdot : sympy.Expr
-        Functions of ``t``.
-    T : sympy.Expr
-        ``|q1(B) - q1(A)| / V1``.
+    values : dict
+        The data substituted: symbol -> value.
+    sweep : sympy expression
+        The signed angle from ``A`` to ``B`` seen from the base.
     """
 
-    t: sp.Symbol
-    q1: sp.Expr
-    q2: sp.Expr
-    s: sp.Expr
-    q2dot: sp.Expr
-    sdot: sp.Expr
-    T: sp.Expr
+    values: dict[Any, Any]
+    sweep: Any
+    _numbers: tuple[float, ...]
+
+    def _expr(self, name: str) -> sp.Expr:
+        import sympy as sp
+
+        exprs, _ = _rp_closed_form_expressions()
+        return sp.simplify(exprs[name].subs(self.values))
+
+    @property
+    def t(self) -> sp.Symbol:
+        """The time symbol."""
+        return _rp_closed_form_expressions()[1][0]
+
+    @property
+    def q1(self) -> sp.Expr:
+        """``q1(t)``."""
+        return self._expr("q1")
+
+    @property
+    def q2(self) -> sp.Expr:
+        """``q2(t)``."""
+        return self._expr("q2")
+
+    @property
+    def s(self) -> sp.Expr:
+        """``s(t)``."""
+        return self._expr("s")
+
+    @property
+    def q2dot(self) -> sp.Expr:
+        """``q2dot(t)``."""
+        return self._expr("q2dot")
+
+    @property
+    def sdot(self) -> sp.Expr:
+        """``sdot(t)``."""
+        return self._expr("sdot")
+
+    @property
+    def T(self) -> sp.Expr:
+        """The motion time ``|q1(B) - q1(A)| / V1``."""
+        import sympy as sp
+
+        V1 = _rp_closed_form_expressions()[1][5]
+        return sp.simplify(sp.Abs(self.sweep) / self.values[V1])
 
     def evaluate(self, t: ArrayLike) -> dict[str, NDArray[np.float64]]:
         """Numeric ``q1, q2, s, q2dot, sdot`` at times ``t``."""
         ta = v.samples(t, "t")
-        out = self._fn(np.atleast_1d(ta))
-        return {k: out[..., i].reshape(ta.shape) for i, k in enumerate(self._names)}
-
-    _names = ("q1", "q2", "s", "q2dot", "sdot")
-
-    @functools.cached_property
-    def _fn(self):  # type: ignore[no-untyped-def]
-        return vectorize(sp.ImmutableMatrix([getattr(self, k) for k in self._names]), [self.t])
+        out = compiled("rp_closed_form")(np.atleast_1d(ta), *self._numbers)
+        return {k: out[..., i].reshape(ta.shape) for i, k in enumerate(_RP_CF_NAMES)}
 
 
-def rp_saturated_closed_form(A: ArrayLike, B: ArrayLike, V1: float, *, exact: bool = True) -> RPClosedForm:
+def rp_saturated_closed_form(A: Any, B: Any, V1: Any) -> RPClosedForm:
     """Closed forms of the RP robot's motion on segment ``A -> B`` with joint 1 at speed ``V1``.
 
-    Valid as the minimum-time solution when joint 1 is the saturated joint
-    along the whole path (check with :func:`min_time_velocity_limited`).
+    Valid as the minimum-time solution when joint 1 is the saturated joint along the whole path.
+    Floats give the numeric evaluation and formulas with floats; sympy numbers (``sp.Rational(1, 2)``,
+    ``sp.sqrt(3) / 2``, ``2 * sp.pi / 9``) give exact formulas.  Nothing is guessed from a float.
 
     Parameters
     ----------
-    A, B : array_like, shape (2,)
-        Endpoints (m), neither at the origin, the segment not through it.
-    V1 : float
+    A, B : sequence of two numbers
+        Endpoints (m), the segment's line not through the origin.
+    V1 : number
         Speed of joint 1 (rad/s), > 0.
-    exact : bool
-        Turn the floats into exact numbers (``nsimplify``) so that sympy can
-        simplify, e.g. ``sqrt(3)/2`` stays exact.
-
-    Returns
-    -------
-    RPClosedForm
 
     Examples
     --------
-    >>> cf = rp_saturated_closed_form([1, 0], [-0.5, np.sqrt(3) / 2], np.radians(40))
+    >>> import sympy as sp
+    >>> cf = rp_saturated_closed_form([1, 0], [-sp.Rational(1, 2), sp.sqrt(3) / 2], 2 * sp.pi / 9)
     >>> cf.T
     3
+    >>> round(float(cf.evaluate(3.0)["s"]), 12)
+    1.732050807569
     """
-    Aa, Ba = v.vector(A, "A", 2), v.vector(B, "B", 2)
-    V1f = v.positive(V1, "V1")
+    import sympy as sp
+
+    Aa = v.vector([float(c) for c in A], "A", 2)
+    Ba = v.vector([float(c) for c in B], "B", 2)
+    V1f = v.positive(float(V1), "V1")
     d = Ba - Aa
     L = float(np.hypot(*d))
     if L == 0:
         raise v.InvalidParameterError("B", "must differ from A")
-    if abs(Aa[0] * Ba[1] - Aa[1] * Ba[0]) <= 1e-12 * L * max(np.hypot(*Aa), np.hypot(*Ba)):
+    cross = float(Aa[0] * Ba[1] - Aa[1] * Ba[0])
+    if abs(cross) <= 1e-12 * L * max(np.hypot(*Aa), np.hypot(*Ba)):
         raise v.InvalidParameterError("A, B", "the segment's line passes through the origin, where q1 is undefined")
-    conv = (lambda x: sp.nsimplify(float(x), [sp.pi], tolerance=1e-12)) if exact else sp.Float
-    Ax, Ay, Bx, By = (conv(c) for c in (*Aa, *Ba))
-    Vs = conv(V1f)
-    t = sp.Symbol("t", nonnegative=True)
-    q2, s = sp.symbols("q_2 s", real=True)
+    Ax, Ay = (sp.sympify(c) for c in A)
+    Bx, By = (sp.sympify(c) for c in B)
     Ls = sp.sqrt((Bx - Ax) ** 2 + (By - Ay) ** 2)
-    ux, uy = sp.nsimplify((Bx - Ax) / Ls), sp.nsimplify((By - Ay) / Ls)
-    q1A = sp.atan2(Ay, Ax)
-    sweep = sp.atan2(Ax * By - Ay * Bx, Ax * Bx + Ay * By)  # signed angle from A to B, |.| < pi
-    sigma = sp.sign(sweep)
-    q1 = q1A + sigma * Vs * t
-    sol = sp.solve([q2 * sp.cos(q1) - (Ax + ux * s), q2 * sp.sin(q1) - (Ay + uy * s)], [q2, s], dict=True)[0]
-    q2t = sp.simplify(sol[q2])
-    st = sp.simplify(sol[s])
-    return RPClosedForm(
-        t, q1, q2t, st, sp.simplify(q2t.diff(t)), sp.simplify(st.diff(t)), sp.nsimplify(sp.Abs(sweep) / Vs)
-    )
+    sweep = sp.atan2(Ax * By - Ay * Bx, Ax * Bx + Ay * By)
+    _, (_, sAx, sAy, sux, suy, sV1, sq1A, ssigma) = _rp_closed_form_expressions()
+    sig = 1 if cross > 0 else -1
+    values = {sAx: Ax, sAy: Ay, sux: (Bx - Ax) / Ls, suy: (By - Ay) / Ls, sV1: sp.sympify(V1),
+              sq1A: sp.atan2(Ay, Ax), ssigma: sig}  # fmt: skip
+    numbers = (float(Aa[0]), float(Aa[1]), float(d[0] / L), float(d[1] / L), V1f, math.atan2(Aa[1], Aa[0]), float(sig))
+    return RPClosedForm(values, sweep, numbers)

@@ -10,7 +10,9 @@ The worst case of ``|dp|`` over that box is found *exactly* by enumerating
 the ``2^n`` vertices of the box: ``dq -> |J dq|`` is convex (a norm composed
 with a linear map) and a convex function on a polytope attains its maximum at
 a vertex.  The exact nonlinear displacement ``f(q_hat + dq) - f(q_hat)`` is
-evaluated at the same vertices as a check of the linearisation.
+evaluated at the same vertices as a check of the linearisation, from the
+model's cancellation-free increment (:meth:`robotics_i.kinematics.Arm.dp`), so
+that it keeps full precision however fine the encoders.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
 from .kinematics import Arm
+from .tolerances import MAX_PULSES
 
 __all__ = ["Corner", "UncertaintyResult", "encoder_resolution", "image_polygon", "worst_case_error"]
 
@@ -33,7 +36,8 @@ def encoder_resolution(pulses: ArrayLike, quadrature: int = 1) -> NDArray[np.flo
     Parameters
     ----------
     pulses : array_like of int
-        Pulses per turn ``N`` of each encoder, each >= 1.
+        Pulses per turn ``N`` of each encoder, integers from 1 to
+        :data:`~robotics_i.tolerances.MAX_PULSES`.
     quadrature : {1, 2, 4}
         Counts per pulse: 1 (one edge of one channel), 2 or 4 (both edges of
         both channels).
@@ -52,7 +56,7 @@ def encoder_resolution(pulses: ArrayLike, quadrature: int = 1) -> NDArray[np.flo
     counts = np.atleast_1d(np.asarray(pulses, dtype=object))
     if counts.ndim != 1:
         raise v.InvalidParameterError("pulses", "must be a list of pulse counts per turn")
-    n = np.array([v.positive_int(c, f"pulses[{i}]") for i, c in enumerate(counts)], dtype=float)
+    n = np.array([v.positive_int(c, f"pulses[{i}]", MAX_PULSES) for i, c in enumerate(counts)], dtype=float)
     return 2.0 * np.pi / (quadrature * n)
 
 
@@ -153,7 +157,7 @@ def worst_case_error(arm: Arm, q_hat: ArrayLike, resolution: ArrayLike) -> Uncer
     signs = np.array(list(itertools.product((1, -1), repeat=n)), dtype=float)
     dq = signs * r
     dp = dq @ Jq.T
-    dp_nl = arm.p(q + dq) - p_hat
+    dp_nl = arm.dp(np.broadcast_to(q, dq.shape), dq)
     norms = np.linalg.norm(dp, axis=1)
     norms_nl = np.linalg.norm(dp_nl, axis=1)
     corners = tuple(
@@ -174,8 +178,9 @@ def worst_case_error(arm: Arm, q_hat: ArrayLike, resolution: ArrayLike) -> Uncer
 def image_polygon(J: ArrayLike, resolution: ArrayLike) -> NDArray[np.float64]:
     """The image ``{J dq : |dq_i| <= r_i}`` of the joint box under a 2-row ``J``.
 
-    The image of a box under a linear map is a convex polygon (a
-    parallelogram for two joints) whose vertices are images of box vertices.
+    The image of a box under a linear map is a convex polygon whose vertices are images of box vertices:
+    for two joints the parallelogram ``J (+-r_1, +-r_2)`` in the order of its sides, for more joints their
+    convex hull (``scipy.spatial.ConvexHull``).
 
     Parameters
     ----------
@@ -192,34 +197,16 @@ def image_polygon(J: ArrayLike, resolution: ArrayLike) -> NDArray[np.float64]:
     Examples
     --------
     >>> image_polygon(np.eye(2), [1.0, 2.0]).tolist()
-    [[-1.0, -2.0], [1.0, -2.0], [1.0, 2.0], [-1.0, 2.0]]
+    [[1.0, 2.0], [-1.0, 2.0], [-1.0, -2.0], [1.0, -2.0]]
     """
     Ja = np.asarray(J, dtype=float)
     if Ja.ndim != 2 or Ja.shape[0] != 2 or not np.all(np.isfinite(Ja)):
         raise v.InvalidParameterError("J", f"must be a finite 2 x n matrix, got shape {Ja.shape}")
     r = v.vector(resolution, "resolution", Ja.shape[1])
-    signs = np.array(list(itertools.product((1, -1), repeat=Ja.shape[1])), dtype=float)
-    pts = (signs * r) @ Ja.T
-    return _convex_hull(pts)
+    if Ja.shape[1] == 2:
+        pts = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]]) * r @ Ja.T  # the sides of the box, in order
+        return pts if np.linalg.det(Ja) >= 0 else pts[::-1]
+    from scipy.spatial import ConvexHull
 
-
-def _convex_hull(points: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Andrew's monotone chain; counter-clockwise, starting from the leftmost (lowest) point."""
-    pts = sorted({(float(x), float(y)) for x, y in points})
-    if len(pts) <= 2:
-        return np.array(pts)
-
-    def cross(o, a, b):  # type: ignore[no-untyped-def]
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
-
-    lower: list[tuple[float, float]] = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    upper: list[tuple[float, float]] = []
-    for p in reversed(pts):
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1])
+    pts = np.array(list(itertools.product((1, -1), repeat=Ja.shape[1])), dtype=float) * r @ Ja.T
+    return pts[ConvexHull(pts).vertices]

@@ -22,7 +22,7 @@ from .exam import Ex1Data, Ex2Data, Ex3Data
 from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
 from .kinematics import SingularConfigurationError, UnreachablePointError, anthropomorphic_arm, anthropomorphic_inverse
 
-__all__ = ["EXERCISES", "Variant", "data_markdown", "first_seed", "solution_markdown", "variant"]
+__all__ = ["EXERCISES", "SOLUTION_KEYS", "Variant", "data_markdown", "first_seed", "solution_markdown", "variant"]
 
 EXERCISES = ("ex1", "ex2", "ex3")
 DEG = np.pi / 180.0
@@ -105,22 +105,20 @@ _SOLVE: dict[str, Callable[[Any], Any]] = {
 
 def _features(exercise: str, res: Any) -> tuple[str, ...]:
     if exercise == "ex1":
-        u = res.uncertainty
-        same = len(set(u.worst.signs)) == 1
-        out = [f"worst corner: {'equal' if same else 'opposite'} signs", f"quadrature x{res.data.quadrature}"]
-        if abs(np.linalg.det(u.J)) < 0.05 * np.prod(np.linalg.norm(u.J, axis=0)):
+        out = [f"worst corner: {'equal' if res.worst_same_signs else 'opposite'} signs",
+               f"quadrature x{res.data.quadrature}"]  # fmt: skip
+        if res.relative_det_J < 0.05:
             out.append("close to a singular configuration")
         return tuple(out)
     if exercise == "ex2":
-        frac = res.timing.saturated_fraction
         out = [f"longest segment: {res.segment.family}"]
         out.append("touches the inner circle" if res.segment.touch is not None else "does not touch the inner circle")
-        if 0 < frac[1] < 1:
-            out.append("joint 2 saturated on part of the path")
-        elif frac[1] == 1:
+        if res.limiting_joints == (0,):
+            out.append("joint 1 saturated on the whole path")
+        elif res.limiting_joints == (1,):
             out.append("joint 2 saturated on the whole path")
         else:
-            out.append("joint 1 saturated on the whole path")
+            out.append("joint 2 saturated on part of the path")
         return tuple(out)
     nonzero = sum(k is not None for k in res.k_min)
     return (
@@ -217,41 +215,18 @@ def data_markdown(var: Variant) -> str:
     return _table(rows, ("datum", "value"))
 
 
+#: The quantities a variant's solution shows, by exercise (keys of :data:`robotics_i.quantities.TABLES`).
+SOLUTION_KEYS = {
+    "ex1": ["p_hat", "dtheta", "worst_signs", "max_norm_mm"],
+    "ex2": ["A", "B", "L", "segment_family", "touch_point", "T", "limiting_joint", "saturated_fraction",
+            "max_abs_qdot"],
+    "ex3": ["L", "profile", "T", "e0", "k_min", "e_ratio_at_deadline", "meets_singularity", "singularity_margin",
+            "joints_move", "all_joints_move"],
+}  # fmt: skip
+
+
 def solution_markdown(var: Variant) -> str:
-    """The variant's answers as a Markdown table, computed by the package's solvers."""
-    r = var.result
-    if isinstance(r, Ex1Result):
-        u = r.uncertainty
-        sg = ", ".join("+" if s > 0 else "−" for s in u.worst.signs)
-        rows = [
-            ("$\\hat p$", f"{_vec(u.p_hat)} m"),
-            ("joint resolution", f"{_vec(u.resolution * 1e3)} mrad"),
-            ("worst corner", f"({sg})"),
-            ("$\\max\\lVert\\Delta p\\rVert$", f"**{u.max_norm * 1e3:.4f} mm**"),
-        ]
-    elif isinstance(r, Ex2Result):
-        tm = r.timing
-        rows = [
-            ("$A$, $B$", f"{_vec(r.segment.A)} m, {_vec(r.segment.B)} m"),
-            ("$L$", f"{r.segment.length:.4f} m ({r.segment.family})"),
-            ("touch point on the inner circle", "none" if r.segment.touch is None else f"{_vec(r.segment.touch)} m"),
-            ("minimum time $T$", f"**{tm.T:.4f} s**"),
-            ("saturated share of the path (joint 1, joint 2)",
-             f"{tm.saturated_fraction[0]:.1%}, {tm.saturated_fraction[1]:.1%}"),
-            ("largest $\\lvert\\dot q_1\\rvert$, $\\lvert\\dot q_2\\rvert$",
-             f"{r.max_abs_qdot[0] / DEG:.2f} °/s, {r.max_abs_qdot[1]:.4f} m/s"),
-        ]  # fmt: skip
-    else:
-        prof = r.traj.profile
-        ks = ", ".join("any > 0" if k is None else f"{k:.4f}" for k in r.k_min)
-        rows = [
-            ("$L$, profile", f"{prof.L:.4f} m, {prof.kind}"),
-            ("$T$ (blend time)", f"**{prof.T:.4f} s** ({prof.T_s:.4f} s)"),
-            ("$e(0)$", f"{_vec(r.e0)} m"),
-            ("smallest $k_x$, $k_y$, $k_z$", f"**{ks}** s⁻¹"),
-            ("$\\lVert e\\rVert/\\lVert e(0)\\rVert$ at the deadline (simulated)", f"{r.e_ratio_at_deadline:.4f}"),
-            ("min $\\lvert\\det J\\rvert$, min distance from $z_0$", f"{np.abs(r.run.det_J).min():.4f} m³, "
-                                                                   f"{r.run.dist_z0.min():.4f} m"),
-            ("joints that move", ", ".join(str(i + 1) for i, m in enumerate(r.joints_move) if m)),
-        ]  # fmt: skip
-    return _table(rows, ("quantity", "answer"))
+    """The variant's answers as a Markdown table, rendered from the exercise's table of quantities."""
+    from .quantities import TABLES, to_markdown
+
+    return to_markdown(TABLES[var.exercise], var.result, SOLUTION_KEYS[var.exercise])

@@ -1,57 +1,54 @@
 """The workspace of a planar RP robot and the longest straight segment inside it.
 
-With ``q1`` in ``[phi_min, phi_max]`` and ``q2`` in ``[r_min, r_max]`` the
-robot reaches ``p = q2 (cos q1, sin q1)``: an *annular sector* (a full annulus
-when the angular range is a whole turn, a circular sector when ``r_min = 0``).
+With ``q1`` in ``[phi_min, phi_max]`` and ``q2`` in ``[r_min, r_max]`` the robot reaches
+``p = q2 (cos q1, sin q1)``: an *annular sector* (a full annulus when the angular range is a whole turn,
+a circular sector when ``r_min = 0``).
 
-The longest segment contained in a sector S (:func:`longest_segment`) is the
-longest of three candidate families, each finite or solved in closed form:
+The longest segment contained in a sector of width ``w``, radii ``r < R`` (:func:`longest_segment`) is
+the longer of two candidate families, each in closed form:
 
-1. **corner to corner**: the segment between two corners of S (outer corners,
-   inner corners, or the apex when ``r_min = 0``), kept when it lies in S;
-2. **corner, tangent to the inner circle**: from each corner along each line
-   through it tangent to the inner circle (through the origin when
-   ``r_min = 0``), extended until it leaves S;
-3. **tangent chord**: a chord of the outer circle tangent to the inner one,
-   of length ``2 sqrt(r_max^2 - r_min^2)``, when the sector is wide enough to
-   hold it (angular width ``>= 2 arccos(r_min / r_max)``).
+1. **corner to corner**: the outer chord (``2 R sin(w/2)``, inside when ``w <= pi`` and
+   ``R cos(w/2) >= r``), a radial edge (``R - r``), an outer corner to the opposite inner corner
+   (inside when ``R cos w >= r``), or an outer corner to the apex when ``r = 0``;
+2. **tangent chord**: a chord of the outer circle tangent to the inner one, of length
+   ``2 sqrt(R^2 - r^2)``, when the sector is wide enough to hold it (``w >= 2 beta``,
+   ``beta = arccos(r / R)``).
 
-Why they suffice.  The endpoints of a longest segment lie on the boundary.
-If the segment touches nothing inside its span, each endpoint must be a local
-maximiser of the distance to the other one along its boundary piece: on a
-radial edge the distance is convex (maximal at a corner); on a circle it is
-maximal only at the antipode, i.e. with the origin on the segment, which the
-inner disk forbids unless ``r_min = 0`` (then it is a diameter, family 3 or 2).
-So both endpoints are corners (family 1).  Otherwise the segment touches the
-only concave part of the boundary, the inner circle (or the apex when
-``r_min = 0``), so it lies on a tangent line.  Along the one-parameter family
-of tangent lines each half-length is either ``sqrt(r_max^2 - r_min^2)``
-(ending on the outer arc) or ``r_min tan(angle to a radial edge)`` (ending on
-an edge), monotone in the tangent angle; the total is maximal where an end
-passes through a corner (family 2) or on the constant stretch where both
-ends are on the outer arc (family 3).  Touching a straight edge from inside
-means running along it: a corner-to-corner segment or a line through the
-origin, again in families 1-3.  (Family 2 never strictly wins in practice: in a
-convex sector a corner-tangent segment is beaten by a corner-to-corner one,
-and a reflex sector always holds the tangent chord.  It is kept because the
-argument above needs it and it costs eight ray casts.)  The property test
-``tests/test_workspace.py`` compares the result with a brute-force search on
-random sectors.
+Why they suffice.  (a) No segment that avoids the inner disk is longer than the tangent chord: a chord
+of the outer circle at distance ``d >= r`` from the origin has length ``2 sqrt(R^2 - d^2)``, and a
+segment on a line at ``d < r`` stays on one side of the inner disk, so it is at most
+``sqrt(R^2 - d^2) - sqrt(r^2 - d^2) < sqrt(R^2 - r^2)``.  So when the tangent chord fits (always when
+``w >= pi``, since ``2 beta <= pi``), it is the answer.  (b) When it does not fit (``w < 2 beta``), the
+endpoints of a longest segment lie on the boundary; one that touches nothing inside its span has
+endpoints that locally maximise the distance to each other along the boundary: on a radial edge the
+distance is convex (largest at a corner), on an arc largest only at the antipode, impossible in a sector
+narrower than ``pi``; so both ends are corners.  One that touches the inner circle lies on a tangent line
+through a corner or ending on an edge; for ``beta <= w <= 2 beta`` its length
+``R sin(beta) + r tan(w - beta)`` is a concave function of ``w`` that equals the outer chord
+``2 R sin(w/2)`` at ``w = 2 beta`` and is below it at ``w = beta``, hence never longer; for ``w < beta``
+the outer-to-inner diagonal is longer than it.  So a corner-to-corner segment wins.  The property test
+``tests/test_workspace.py`` compares the result with a brute-force search on random sectors.
+
+The computation is done in a frame turned so that the sector is symmetric about the x axis, then turned
+back: the length and everything the timing uses depend only on the radii and the width, so turning or
+mirroring the joint range changes them by rounding at most.
 """
 
 from __future__ import annotations
 
-import itertools
+import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
+from .tolerances import TIE_REL
 
-__all__ = ["AnnularSector", "Segment", "longest_segment"]
+__all__ = ["AnnularSector", "PolarLine", "Segment", "longest_segment", "polar_line"]
 
-_TWO_PI = 2.0 * np.pi
+_TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True)
@@ -93,23 +90,26 @@ class AnnularSector:
         return min(self.phi_max - self.phi_min, _TWO_PI)
 
     @property
+    def phi_mid(self) -> float:
+        """The middle of the angular range (rad)."""
+        return self.phi_min + 0.5 * (self.phi_max - self.phi_min)
+
+    @property
     def full_turn(self) -> bool:
         """True when the sector is a whole annulus (or disk)."""
         return self.width >= _TWO_PI * (1 - 1e-12)
 
-    def _scale(self) -> float:
-        return self.r_max
-
-    def contains(self, p: ArrayLike, tol: float = 1e-9) -> NDArray[np.bool_]:
-        """Membership of points ``p`` (shape ``(..., 2)``), with tolerance ``tol`` (m)."""
+    def contains(self, p: ArrayLike, tol: float = TIE_REL) -> NDArray[np.bool_]:
+        """Membership of points ``p`` (shape ``(..., 2)``), within ``tol`` times ``r_max``."""
         pa = v.batch(p, "p", 2)
+        eps = tol * self.r_max
         r = np.hypot(pa[..., 0], pa[..., 1])
-        radial = (r >= self.r_min - tol) & (r <= self.r_max + tol)
+        radial = (r >= self.r_min - eps) & (r <= self.r_max + eps)
         if self.full_turn:
             return radial
         phi = np.mod(np.arctan2(pa[..., 1], pa[..., 0]) - self.phi_min, _TWO_PI)
-        slack = tol / np.maximum(r, tol)
-        angular = (phi <= self.width + slack) | (phi >= _TWO_PI - slack) | (r <= tol)
+        slack = eps / np.maximum(r, eps)
+        angular = (phi <= self.width + slack) | (phi >= _TWO_PI - slack) | (r <= eps)
         return radial & angular
 
     def corners(self) -> NDArray[np.float64]:
@@ -124,8 +124,8 @@ class AnnularSector:
     def boundary(self, n: int = 200) -> NDArray[np.float64]:
         """A closed polyline along the boundary (outer arc, edge, inner arc, edge), shape ``(k, 2)``.
 
-        For a full annulus the two circles are separated by a row of NaN
-        (matplotlib then draws them as two curves).
+        For a full annulus the two circles are separated by a row of NaN (matplotlib then draws them
+        as two curves).
         """
         n = v.positive_int(n, "n")
         phi = np.linspace(self.phi_min, self.phi_min + self.width, n)
@@ -135,43 +135,74 @@ class AnnularSector:
             return np.concatenate([outer, [[np.nan, np.nan]], inner])
         return np.concatenate([outer, inner, outer[:1]])
 
-    def free_run(self, start: ArrayLike, direction: ArrayLike) -> float:
-        """How far one can go from ``start`` along ``direction`` staying in the sector (m).
 
-        Zero when the first step already leaves it.  ``start`` must lie in
-        the sector.
-        """
-        P = v.vector(start, "start", 2)
-        u = v.vector(direction, "direction", 2)
-        nu = np.hypot(*u)
-        if nu == 0:
-            raise v.InvalidParameterError("direction", "must be a nonzero vector")
-        u = u / nu
-        if not self.contains(P):
-            raise v.InvalidParameterError("start", f"must lie in the sector, got {P.tolist()}")
-        ts = [0.0]
-        b = float(P @ u)
-        c0 = float(P @ P)
-        for rho in (self.r_min, self.r_max):
-            disc = b * b - (c0 - rho * rho)
-            if disc >= 0:
-                ts += [-b - np.sqrt(disc), -b + np.sqrt(disc)]
-        if not self.full_turn:
-            for phi in (self.phi_min, self.phi_max):
-                e = np.array([np.cos(phi), np.sin(phi)])
-                den = u[0] * e[1] - u[1] * e[0]
-                if abs(den) > 1e-15:
-                    ts.append(-(P[0] * e[1] - P[1] * e[0]) / den)
-        t = np.unique(np.clip(np.array(ts), 0.0, None))
-        t_exit = self._exit_along(P, u, t)
-        return float(t_exit)
+@dataclass(frozen=True)
+class PolarLine:
+    """A straight path seen from the origin (the base of the RP robot), in polar terms.
 
-    def _exit_along(self, P: NDArray[np.float64], u: NDArray[np.float64], t: NDArray[np.float64]) -> float:
-        # critical abscissae sorted; S is an interval union along the ray between them
-        mids = 0.5 * (t[:-1] + t[1:])
-        inside = self.contains(P + mids[:, None] * u, tol=1e-9 * self._scale())
-        out = np.flatnonzero(~inside)
-        return float(t[out[0]] if out.size else t[-1])
+    With ``h`` the distance of the line from the origin, ``psi`` the direction of the foot of the
+    perpendicular and ``x`` the signed distance from that foot along the motion, the points of the path
+    are at polar angle ``psi + sigma atan2(x, h)`` and radius ``sqrt(h^2 + x^2)``; ``x`` keeps full
+    precision near the foot, where the angle changes fastest.
+
+    Attributes
+    ----------
+    h : float
+        Distance of the line from the origin (m), >= 0.
+    psi : float
+        Angle of the foot of the perpendicular (rad).
+    sigma : int
+        +1 when the polar angle grows along the motion, -1 when it decreases.
+    x_A, x_B : float
+        Start and end, as signed distances from the foot (m), ``x_A < x_B``.
+    """
+
+    h: float
+    psi: float
+    sigma: int
+    x_A: float
+    x_B: float
+
+    @property
+    def L(self) -> float:
+        """Length of the path (m)."""
+        return self.x_B - self.x_A
+
+    def point(self, x: ArrayLike) -> NDArray[np.float64]:
+        """Cartesian points at offsets ``x`` from the foot, shape ``(..., 2)``."""
+        xa = np.asarray(x, dtype=float)
+        ang = self.psi + self.sigma * np.arctan2(xa, self.h)
+        r = np.hypot(self.h, xa)
+        return np.stack([r * np.cos(ang), r * np.sin(ang)], axis=-1)
+
+
+def polar_line(r_A: float, phi_A: float, r_B: float, phi_B: float) -> PolarLine:
+    """The :class:`PolarLine` from ``A = r_A (cos phi_A, sin phi_A)`` to ``B``, from their polar data.
+
+    ``phi_B - phi_A`` is the signed angle the motion sweeps, ``|.| < pi``.  Written without cancellation:
+    ``L^2 = (r_A - r_B)^2 + 4 r_A r_B sin^2(Delta / 2)`` and ``x_A = A . u`` with
+    ``cos Delta = 1 - 2 sin^2(Delta / 2)``.
+
+    Examples
+    --------
+    >>> import math
+    >>> ln = polar_line(1.0, 0.0, 1.0, 2 * math.pi / 3)
+    >>> round(ln.h, 12), ln.sigma, round(ln.x_A, 12), round(ln.x_B, 12), round(math.degrees(ln.psi), 9)
+    (0.5, 1, -0.866025403784, 0.866025403784, 60.0)
+    """
+    rA, rB = v.positive(r_A, "r_A"), v.positive(r_B, "r_B")
+    fA, fB = v.real(phi_A, "phi_A"), v.real(phi_B, "phi_B")
+    d = fB - fA
+    if not abs(d) < math.pi:
+        raise v.InvalidParameterError("phi_B", f"the swept angle must be in (-pi, pi), got {d!r}")
+    half = math.sin(0.5 * d)
+    L = math.sqrt((rA - rB) ** 2 + 4.0 * rA * rB * half * half)
+    if not L > 0:
+        raise v.InvalidParameterError("B", "must differ from A")
+    h = rA * rB * abs(math.sin(d)) / L
+    x_A = rA * ((rB - rA) - 2.0 * rB * half * half) / L
+    sigma = 1 if d >= 0 else -1
+    return PolarLine(h, fA - sigma * math.atan2(x_A, h), sigma, x_A, x_A + L)
 
 
 @dataclass(frozen=True)
@@ -181,15 +212,22 @@ class Segment:
     Attributes
     ----------
     A, B : ndarray
-        Endpoints (m), ``A`` at the smaller polar angle measured from ``phi_min``.
+        Endpoints (m), ``A`` at the smaller polar angle measured from ``phi_min`` (the apex, when the
+        segment ends there).
     length : float
         ``|B - A|`` (m).
     family : str
-        Which candidate family produced it: ``"corner-corner"``,
-        ``"corner-tangent"`` or ``"tangent chord"``.
+        Which candidate family produced it: ``"corner-corner"`` or ``"tangent chord"``.
     touch : ndarray or None
-        The point where the segment touches the inner circle (``E`` in the
-        exam), or None if it does not.
+        The point where the segment touches the inner circle (``E`` in the exam), or None.
+    polar : tuple
+        ``((r_A, phi_A), (r_B, phi_B))``.
+    line : PolarLine
+        The path seen from the origin.
+    ends : tuple of str
+        Where each endpoint comes from, in terms of the sector's data: ``"outer phi_min"``,
+        ``"inner phi_max"``, ``"apex"``, ``"chord -"`` / ``"chord +"`` (the tangent chord's ends at
+        ``phi_mid -+ arccos(r_min / r_max)``); :meth:`exact_polar` rebuilds them from exact data.
     """
 
     A: NDArray[np.float64]
@@ -197,14 +235,36 @@ class Segment:
     length: float
     family: str
     touch: NDArray[np.float64] | None
+    polar: tuple[tuple[float, float], tuple[float, float]]
+    line: PolarLine
+    ends: tuple[str, str]
+
+    def exact_polar(self, r_min: Any, r_max: Any, phi_min: Any, phi_max: Any) -> tuple[tuple[Any, Any], ...]:
+        """The endpoints' polar data ``((r_A, phi_A), (r_B, phi_B))`` from exact (sympy) data of the sector.
+
+        Examples
+        --------
+        >>> import sympy as sp
+        >>> seg = longest_segment(AnnularSector(0.5, 1.0, 0.0, np.radians(120.0)))
+        >>> seg.exact_polar(sp.Rational(1, 2), 1, 0, 2 * sp.pi / 3)
+        ((1, 0), (1, 2*pi/3))
+        """
+        import sympy as sp
+
+        mid, beta = (phi_min + phi_max) / 2, sp.acos(sp.sympify(r_min) / r_max)
+        table = {
+            "outer phi_min": (r_max, phi_min), "outer phi_max": (r_max, phi_max),
+            "inner phi_min": (r_min, phi_min), "inner phi_max": (r_min, phi_max),
+            "apex": (0, phi_min), "chord -": (r_max, mid - beta), "chord +": (r_max, mid + beta),
+        }  # fmt: skip
+        return tuple(table[e] for e in self.ends)
 
 
 def longest_segment(ws: AnnularSector) -> Segment:
     """The longest straight segment contained in an annular sector (exact).
 
-    The candidate families and why they suffice are in the module docstring.
-    Ties are broken in favour of corner-to-corner segments, then of the
-    first candidate found.
+    The candidate families and why they suffice are in the module docstring.  Ties (within
+    :data:`~robotics_i.tolerances.TIE_REL`) are broken in favour of corner-to-corner segments.
 
     Parameters
     ----------
@@ -222,62 +282,37 @@ def longest_segment(ws: AnnularSector) -> Segment:
     """
     if not isinstance(ws, AnnularSector):
         raise v.InvalidParameterError("ws", f"must be an AnnularSector, got {type(ws).__name__}")
-    tol = 1e-9 * ws.r_max
-    cands: list[tuple[float, str, NDArray[np.float64], NDArray[np.float64]]] = []
-    C = ws.corners()
-    for i, j in itertools.combinations(range(len(C)), 2):
-        d = C[j] - C[i]
-        L = float(np.hypot(*d))
-        if L > 0 and ws.free_run(C[i], d) >= L - tol:
-            cands.append((L, "corner-corner", C[i], C[j]))
-    for Ci in C:
-        for u in _tangent_directions(Ci, ws.r_min):
-            run = ws.free_run(Ci, u)
-            if run > 0:
-                cands.append((run, "corner-tangent", Ci, Ci + run * u))
-    beta = float(np.arccos(ws.r_min / ws.r_max))
-    if ws.width >= 2 * beta - 1e-12:
-        mid = ws.phi_min + 0.5 * ws.width
-        ends = np.array([mid - beta, mid + beta])
-        P = ws.r_max * np.stack([np.cos(ends), np.sin(ends)], axis=-1)
-        cands.append((2 * ws.r_max * np.sin(beta), "tangent chord", P[0], P[1]))
+    R, r, w = ws.r_max, ws.r_min, ws.width
+    half = 0.5 * w
+    # candidates in the centred frame (the sector spans [-w/2, w/2]): (length, family, end A, end B),
+    # each end (radius, angle, name)
+    cands: list[tuple[float, str, tuple[float, float, str], tuple[float, float, str]]] = []
+    if not ws.full_turn:
+        lo_o, hi_o = (R, -half, "outer phi_min"), (R, half, "outer phi_max")
+        lo_i = (r, -half, "inner phi_min") if r > 0 else (0.0, 0.0, "apex")
+        hi_i = (r, half, "inner phi_max") if r > 0 else (0.0, 0.0, "apex")
+        if w <= math.pi and R * math.cos(half) >= r * (1 - TIE_REL):
+            cands.append((2 * R * math.sin(half), "corner-corner", lo_o, hi_o))
+        cands.append((R - r, "corner-corner", lo_i, lo_o))
+        if r > 0 and w <= math.pi and R * math.cos(w) >= r * (1 - TIE_REL):
+            cands.append((math.sqrt((R - r) ** 2 + 4 * R * r * math.sin(half) ** 2), "corner-corner", lo_o, hi_i))
+    rho = r / R
+    beta = math.acos(rho)
+    if w >= 2 * beta * (1 - TIE_REL):
+        cands.append((2 * R * math.sqrt((1 - rho) * (1 + rho)), "tangent chord", (R, -beta, "chord -"),
+                      (R, beta, "chord +")))  # fmt: skip
     best = max(c[0] for c in cands)
-    rank = {"corner-corner": 0, "corner-tangent": 1, "tangent chord": 2}
-    L, family, A, B = min((c for c in cands if c[0] >= best - tol), key=lambda c: rank[c[1]])
-    A, B = sorted((A, B), key=lambda P: _angle_from(ws, P))
-    return Segment(np.asarray(A), np.asarray(B), float(np.hypot(*(B - A))), family, _touch(A, B, ws.r_min, tol))
-
-
-def _tangent_directions(C: NDArray[np.float64], r: float) -> list[NDArray[np.float64]]:
-    """Unit directions from C along the lines through C tangent to the circle of radius r."""
-    d = float(np.hypot(*C))
-    if d == 0:
-        return []
-    if r == 0:
-        return [-C / d]
-    phi = np.arctan2(C[1], C[0])
-    gamma = np.arccos(min(r / d, 1.0))
-    out = []
-    for s in (1, -1):
-        T = r * np.array([np.cos(phi + s * gamma), np.sin(phi + s * gamma)])
-        if np.hypot(*(T - C)) > 1e-12 * d:
-            out.append((T - C) / np.hypot(*(T - C)))
-        else:  # C on the circle: the tangent at C itself
-            out.append(s * np.array([-np.sin(phi), np.cos(phi)]))
-    return out
-
-
-def _angle_from(ws: AnnularSector, P: NDArray[np.float64]) -> float:
-    if np.hypot(*P) == 0:
-        return -1.0
-    return float(np.mod(np.arctan2(P[1], P[0]) - ws.phi_min, _TWO_PI))
-
-
-def _touch(A: NDArray[np.float64], B: NDArray[np.float64], r: float, tol: float) -> NDArray[np.float64] | None:
-    """The foot of the perpendicular from the origin, if it is on the segment at distance r."""
-    d = B - A
-    t = -float(A @ d) / float(d @ d)
-    if r == 0 or not 0.0 <= t <= 1.0:
-        return None
-    F = A + t * d
-    return F if abs(np.hypot(*F) - r) <= 1e3 * tol else None
+    length, family, e1, e2 = next(c for c in cands if c[0] >= best * (1 - TIE_REL))
+    (rA, fA, nA), (rB, fB, nB) = sorted((e1, e2), key=lambda e: -math.inf if e[2] == "apex" else e[1])
+    if family == "tangent chord":  # exact: distance r_min, the foot at the middle of the range
+        xe = R * math.sqrt((1 - rho) * (1 + rho))
+        line = PolarLine(r, ws.phi_mid, 1, -xe, xe)
+    elif rA == 0.0 or rB == 0.0:  # a radial edge from the apex
+        line = PolarLine(0.0, ws.phi_mid + fB - 0.5 * math.pi, 1, 0.0, R)
+    else:
+        line = polar_line(rA, ws.phi_mid + fA, rB, ws.phi_mid + fB)
+    polar = ((rA, ws.phi_mid + fA), (rB, ws.phi_mid + fB))
+    A, B = (np.array([ri * math.cos(fi), ri * math.sin(fi)]) for ri, fi in polar)
+    on_inner = r > 0 and line.x_A <= 0.0 <= line.x_B and abs(line.h - r) <= TIE_REL * R
+    touch = line.point(0.0) if on_inner else None
+    return Segment(A, B, float(length), family, touch, polar, line, (nA, nB))

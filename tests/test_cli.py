@@ -56,7 +56,9 @@ def test_ex2_json_contract_and_options(capsys):
     assert code == 0
     for key in ("A", "B", "L", "T", "saturated_fraction", "max_abs_qdot", "min_path_speed"):
         assert key in d
-    assert d["T"] == pytest.approx(3.0, abs=1e-9) and d["saturated_fraction"] == [1.0, 0.0]
+    assert d["T"] == pytest.approx(3.0, abs=1e-9) and d["saturated_fraction"] == pytest.approx([1.0, 0.0])
+    assert d["switch_points_s"] == [] and d["limiting_joint"] == "joint 1"  # E is no switch:
+    assert d["stationary_points"] == [{"joint": 2, "s": pytest.approx(np.sqrt(3) / 2)}]  # joint 2 reverses there
     _, out, _ = run(capsys, "solve", "ex2", "--json", "--v2", "0.5")
     assert json.loads(out)["T"] > 3.0
     _, out, _ = run(capsys, "solve", "ex2", "--json", "--q1-range-deg", "0", "90", "--q2-range", "0.2", "1",
@@ -90,10 +92,10 @@ def test_text_output_has_units(capsys, ex):
 def test_check_passes_and_fails_when_a_stated_value_is_wrong(capsys, monkeypatch):
     code, out, _ = run(capsys, "check")
     assert code == 0 and f"{len(out.splitlines()) - 1} of {len(out.splitlines()) - 1}" in out
-    wrong = tuple(type(s)(**{**s.__dict__, "value": s.value + 1.0}) if s.key == "ex3.k_y" else s for s in STATED)
+    wrong = tuple(type(s)(**{**s.__dict__, "value": s.value + 1.0}) if s.key == "ex3.k_min.y" else s for s in STATED)
     monkeypatch.setattr(check_module, "STATED", wrong)
     code, out, _ = run(capsys, "check")
-    assert code == 1 and "DIFF  ex3.k_y" in out
+    assert code == 1 and "DIFF  ex3.k_min.y" in out
 
 
 BAD = [
@@ -123,6 +125,22 @@ BAD = [
     (["solve", "ex3", "--fraction", "0"], "--fraction"),
     (["solve", "ex3", "--deadline-fraction-of-T", "1"], "--deadline-fraction-of-T"),
     (["solve", "ex4"], "exercise"),
+    # overflow and extreme magnitudes: a refusal naming the option, never a traceback or NaN
+    (["solve", "ex1", "--pulses", "1" + "0" * 400, "4096"], "--pulses"),
+    (["solve", "ex1", "--pulses", "9007199254740993", "4096"], "--pulses"),
+    (["solve", "ex1", "--l1", "1e-300"], "--l1"),
+    (["solve", "ex1", "--l1", "1e308", "--l2", "1e308"], "--l1"),
+    (["solve", "ex3", "--v-max", "1e308", "--a-max", "1e-308"], "--v-max"),
+    (["solve", "ex3", "--v-max", "1e-308"], "--v-max"),
+    (["solve", "ex3", "--deadline-fraction-of-T", "1e-300"], "--deadline-fraction-of-T"),
+    (["solve", "ex2", "--v1-deg-s", "1e-320"], "--v1-deg-s"),
+    (["solve", "ex2", "--q2-range", "1e-300", "1"], "--q2-range"),
+    (["solve", "ex2", "--v2", "inf"], "--v2"),
+    (["solve", "ex2", "--v2", "-inf"], "--v2"),
+    (["solve", "ex1", "--theta-deg", "-inf", "0"], "--theta-deg"),
+    # singular motions name their real cause
+    (["solve", "ex3", "--A", "-1", "0", "1", "--B", "1", "0", "1"], "--A/--B"),
+    (["solve", "ex3", "--theta0-deg", "-90", "0", "0"], "--theta0-deg"),
 ]
 
 
@@ -131,6 +149,66 @@ def test_bad_input_is_one_line_naming_the_option_exit_2(capsys, argv, option):
     code, out, err = run_exit(capsys, *argv)
     assert code == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and option in err and "Traceback" not in err
+
+
+SPELLINGS = ["-6e1", "-6E+1", "-60.0", "-.6e2", "-6_0", " -60 ", "-0060", "-6e1\n"]
+
+
+@pytest.mark.parametrize("spelling", SPELLINGS)
+def test_every_float_spelling_of_a_negative_number_is_accepted(capsys, spelling):
+    code, out, err = run_exit(capsys, "solve", "ex1", "--theta-deg", "45", spelling, "--json")
+    assert code == 0, err
+    assert json.loads(out)["q_hat"] == pytest.approx(np.radians([45, -60]))
+
+
+@pytest.mark.parametrize("argv", [
+    ["solve", "ex3", "--A", "-0.0", "-2e0", "5E-1", "--json"],
+    ["solve", "ex3", "--theta0-deg", "-9e1", "-0", "3e1", "--json"],
+    ["solve", "ex2", "--q1-range-deg", "-1.2e2", "-0e0", "--json"],
+    ["solve", "ex1", "--pulses", "8.192e3", "4_096", "--json"],
+    ["solve", "ex1", "--theta-deg", "4.5e1", "-6e+1", "--quadrature", "1e0", "--json"],
+])  # fmt: skip
+def test_numeric_options_take_any_spelling(capsys, argv):
+    code, out, err = run_exit(capsys, *argv)
+    assert code == 0 and err == "", err
+    json.loads(out)
+
+
+def test_huge_angles_are_reduced_exactly(capsys):
+    _, ref, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "10", "130", "--json")
+    _, far, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "3600000000000010", "3600000000000130", "--json")
+    a, b = json.loads(ref), json.loads(far)
+    assert b["T"] == pytest.approx(a["T"], rel=1e-12) and b["A"] == pytest.approx(a["A"], abs=1e-12)
+
+
+@pytest.mark.parametrize("argv", [
+    ["solve", "ex2", "--q1-range-deg", "0", "200", "--q2-range", "1e-13", "1"],
+    ["solve", "ex2", "--q1-range-deg", "0", "360", "--q2-range", "1e-100", "1e100"],
+    ["solve", "ex2", "--v1-deg-s", "1e-90", "--v2", "1e90"],
+    ["solve", "ex1", "--pulses", "9007199254740992", "1"],
+    ["solve", "ex3", "--v-max", "1e-90", "--a-max", "1e-90"],
+    ["solve", "ex3", "--fraction", "1e-300"],
+])  # fmt: skip
+def test_extreme_but_valid_data_give_valid_json_and_no_warning(argv):
+    exe = Path(sys.executable).with_name("robotics-i")
+    proc = subprocess.run([str(exe), *argv, "--json"], capture_output=True, text=True, timeout=120, check=False)
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+    d = json.loads(proc.stdout, parse_constant=lambda c: pytest.fail(f"not JSON: {c}"))
+    assert d["T"] > 0 if "T" in d else d["max_norm_mm"] > 0
+
+
+def test_old_json_keys_are_kept(capsys):
+    keys = {
+        "ex1": {"q_hat", "p_hat", "J", "dtheta", "corners", "worst_signs", "max_norm_mm", "max_norm_nonlinear_mm"},
+        "ex2": {"A", "B", "L", "segment_family", "touch_point", "q_A", "q_E", "q_B", "T", "saturated_fraction",
+                "switch_points_s", "max_abs_qdot", "velocity_limits", "min_path_speed"},
+        "ex3": {"L", "T", "T_s", "v_peak", "profile", "p0", "e0", "deadline", "k_min", "K_used", "e_ratio_at_deadline",
+                "min_abs_det_J", "min_dist_z0", "path_min_dist_z0", "reach_range", "joints_move",
+                "joints_at_rest_at_t0"},
+    }  # fmt: skip
+    for ex, want in keys.items():
+        _, out, _ = run(capsys, "solve", ex, "--json")
+        assert want <= set(json.loads(out)), want - set(json.loads(out))
 
 
 def test_entry_points_run_as_processes():

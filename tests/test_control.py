@@ -7,9 +7,11 @@ from hypothesis import strategies as st
 
 from robotics_i._validate import InvalidParameterError
 from robotics_i.control import (
+    closed_loop_error,
     error_system,
     kinematic_control_law,
     linear_trajectory,
+    min_over_time,
     minimal_gains,
     simulate,
     simulate_discrete,
@@ -71,19 +73,27 @@ def test_error_system_matches_closed_form_in_continuous_and_discrete_time():
     respd = ct.initial_response(sysd, T=n * Tc, X0=e0)
     assert np.allclose(respd.outputs.T, e0 * (1 - Tc * k) ** n[:, None], atol=1e-12)
     assert np.allclose(sorted(np.real(sysd.poles())), sorted(1 - Tc * k))
-    assert error_system([1.0] * 3, 0.5).is_stable() if hasattr(ct.StateSpace, "is_stable") else True
-    assert np.all(np.abs(error_system([199.0] * 3, 0.01).poles()) < 1)
+    assert np.allclose(sysd.A, np.eye(3) - Tc * np.diag(k), rtol=1e-15)  # the sampled law's own model
+    assert np.all(np.abs(error_system([199.0] * 3, 0.01).poles()) < 1)  # k < 2 / Tc: stable
     assert np.all(np.abs(error_system([201.0] * 3, 0.01).poles()) > 1)
 
 
 def test_minimal_gains_meet_the_deadline_exactly_and_free_axes_are_none():
     res = solve_ex3()
     assert res.k_min[0] is None and res.k_min[2] is None
-    assert res.e_ratio_at_deadline == pytest.approx(EX3.fraction, abs=1e-8)
+    assert res.e_ratio_at_deadline == pytest.approx(EX3.fraction, rel=1e-8)
     # a smaller gain misses the deadline
     slow = simulate(res.arm, res.traj, res.K * 0.99, res.q0, t_end=res.deadline, n_samples=2)
     assert np.linalg.norm(slow.e[-1]) / np.linalg.norm(res.e0) > EX3.fraction
-    assert minimal_gains([0.1, 0.0, -0.2], 0.05, 1.0) == pytest.approx((-np.log(0.05), None, -np.log(0.05)))
+    assert minimal_gains([0.1, 0.0, -0.2], 0.05, 1.0, 1.0) == pytest.approx((-np.log(0.05), None, -np.log(0.05)))
+
+
+@pytest.mark.parametrize("scale", [1e-60, 1.0, 1e60])
+def test_an_initial_error_at_rounding_level_is_no_error_at_any_scale(scale):
+    e0 = np.array([3e-17, 0.366, -2e-16]) * scale
+    assert minimal_gains(e0, 0.05, 1.0, 2.5 * scale)[::2] == (None, None)
+    assert minimal_gains(np.full(3, 1e-16 * scale), 0.05, 1.0, 2.5 * scale) == (None, None, None)
+    assert minimal_gains(np.full(3, 1e-9 * scale), 0.05, 1.0, 2.5 * scale)[0] is not None
 
 
 def test_error_on_several_axes():
@@ -91,13 +101,43 @@ def test_error_on_several_axes():
     res = solve_ex3(data, n_samples=201)
     assert all(k is not None for k in res.k_min)
     assert np.all(np.abs(res.e0) > 1e-3)
-    assert res.e_ratio_at_deadline <= data.fraction + 1e-8
+    assert res.e_ratio_at_deadline <= data.fraction * (1 + 1e-8)
 
 
 def test_joint_1_is_at_rest_at_t0_but_all_joints_move():
     res = solve_ex3(n_samples=201)
     assert res.joints_at_rest_at_start == (True, False, False)
     assert res.joints_move == (True, True, True)
+
+
+@pytest.mark.parametrize("c", [1e-6, 1e6])
+def test_the_loop_in_normalised_time_does_not_depend_on_the_time_scale(c):
+    K = np.array([1.3, 2.6, 0.7])
+    run = simulate(ARM, TRAJ, K, EX3.theta0, n_samples=101)
+    fast = linear_trajectory(EX3.A, EX3.B, EX3.v_max * c, EX3.a_max * c**2)
+    run_c = simulate(ARM, fast, K * c, EX3.theta0, n_samples=101)
+    assert run_c.t == pytest.approx(run.t / c, rel=1e-12)
+    assert np.allclose(run_c.q, run.q, atol=1e-9)
+
+
+@given(k=st.tuples(st.floats(0.1, 50), st.floats(0.1, 50)), e0=st.tuples(st.floats(-1, 1), st.floats(-1, 1)))
+def test_closed_loop_error_is_the_exponential_decay(k, e0):
+    t = np.linspace(0, 3, 7)
+    assert np.allclose(closed_loop_error(k, e0, t), np.array(e0) * np.exp(-np.outer(t, k)), atol=1e-15)
+    c = 0.5 * np.sqrt(k[0] * k[1])
+    M = np.array([[k[0], c], [c, k[1]]])  # a full symmetric positive definite K
+    from scipy.linalg import expm
+
+    want = np.array([expm(-M * ti) @ e0 for ti in t])
+    assert np.allclose(closed_loop_error(M, e0, t), want, atol=1e-12)
+
+
+def test_min_over_time_finds_a_narrow_dip_that_the_grid_misses():
+    f = lambda t: np.abs(t - 0.3141592)  # noqa: E731 - its minimum, 0, lies between two grid points
+    assert min_over_time(f, 1.0, lambda t: 1.0 + 0 * t, floor=1e-2, n_grid=11) == pytest.approx(0.0, abs=1e-8)
+    # with a floor below the grid's minimum the grid value is returned as it is (no search needed)
+    g = lambda t: 1.0 + (t - 0.5) ** 2  # noqa: E731
+    assert min_over_time(g, 1.0, lambda t: 1.0 + 0 * t, floor=0.5, n_grid=11) == pytest.approx(1.0)
 
 
 def test_control_law_at_a_singularity_raises():
@@ -109,10 +149,11 @@ def test_control_law_at_a_singularity_raises():
 @pytest.mark.parametrize(
     "call, name",
     [
-        (lambda: minimal_gains([0, 1, 0], 1.5, 1.0), "fraction"),
-        (lambda: minimal_gains([0, 1, 0], 0.05, 0.0), "deadline"),
-        (lambda: minimal_gains([[0, 1]], 0.05, 1.0), "e0"),
-        (lambda: minimal_gains([0, 1, 0], 0.05, 1.0, zero_tol=-1), "zero_tol"),
+        (lambda: minimal_gains([0, 1, 0], 1.5, 1.0, 1.0), "fraction"),
+        (lambda: minimal_gains([0, 1, 0], 0.05, 0.0, 1.0), "deadline"),
+        (lambda: minimal_gains([[0, 1]], 0.05, 1.0, 1.0), "e0"),
+        (lambda: minimal_gains([0, 1, 0], 0.05, 1.0, -1.0), "scale"),
+        (lambda: minimal_gains([0, 1, 0], 0.05, 1e-320, 1.0), "deadline"),
         (lambda: error_system([1.0, -1.0, 1.0]), "K"),
         (lambda: error_system([[1.0, 0.0]]), "K"),
         (lambda: error_system([1.0, 1.0, 1.0], Tc=0), "Tc"),
@@ -123,10 +164,15 @@ def test_control_law_at_a_singularity_raises():
         (lambda: simulate(ARM, TRAJ, [1, 1, 1], EX3.theta0, t_end=-1), "t_end"),
         (lambda: simulate(ARM, TRAJ, [1, 1, 1], EX3.theta0, t_end=1.0, extra_times=[2.0]), "extra_times"),
         (lambda: simulate_discrete(ARM, TRAJ, [1, 1, 1], EX3.theta0, Tc=-1), "Tc"),
+        (lambda: simulate_discrete(ARM, TRAJ, [1, 1, 1], EX3.theta0, Tc=1e-9), "Tc"),
         (lambda: solve_ex3(Ex3Data(A=(0, -3, 0.5))), "A"),
         (lambda: solve_ex3(Ex3Data(B=(0.1, 0.1, 0.1))), "B"),
         (lambda: solve_ex3(Ex3Data(A=(-1.0, -0.2, 0.0), B=(1.0, 0.2, 0.0))), "A, B"),
         (lambda: solve_ex3(Ex3Data(deadline_fraction_of_T=1.0)), "deadline_fraction_of_T"),
+        (lambda: solve_ex3(Ex3Data(deadline_fraction_of_T=1e-12)), "deadline_fraction_of_T"),
+        (lambda: solve_ex3(Ex3Data(v_max=1e308, a_max=1e-308)), "v_max"),
+        (lambda: solve_ex3(Ex3Data(a2=1e-200)), "a2"),
+        (lambda: solve_ex3(Ex3Data(theta0=(0.0, np.nan, 0.0))), "theta0"),
     ],
 )
 def test_bad_input_names_the_parameter(call, name):

@@ -1,12 +1,11 @@
 """Every value and claim the exam states, reproduced by computation; exact values where they exist."""
 
-import numpy as np
 import pytest
 import sympy as sp
 
 from robotics_i import check
 from robotics_i.control import error_dynamics_expressions
-from robotics_i.exam import EX2, EX3, STATED, STATED_CLAIMS
+from robotics_i.exam import EX3, STATED, STATED_CLAIMS
 from robotics_i.kinematics import anthropomorphic_3r, planar_2r
 from robotics_i.timing import rp_saturated_closed_form, trapezoid_expressions
 
@@ -16,26 +15,25 @@ def results():
     return check.solve_all()
 
 
-@pytest.fixture(scope="module")
-def computed(results):
-    return check.computed_values(results)
+def value(key, results):
+    return check.computed(key, results.of(key.split(".")[0]))
 
 
 @pytest.mark.parametrize("sv", STATED, ids=lambda s: s.key)
-def test_stated_value_reproduced_at_printed_precision(sv, computed):
-    value = computed[sv.key] * sv.si_factor
-    assert abs(value - sv.value) <= sv.tolerance, f"{sv.label}: computed {value!r}, stated {sv.printed()}"
+def test_stated_value_reproduced_at_printed_precision(sv, results):
+    x = value(sv.key, results)
+    assert abs(x - sv.value) <= sv.tolerance, f"{sv.key}: computed {x!r}, stated {sv.printed()}"
 
 
 @pytest.mark.parametrize("sv", [s for s in STATED if s.exact], ids=lambda s: s.key)
-def test_stated_value_matches_exact_value(sv, computed):
+def test_stated_value_matches_exact_value(sv, results):
     exact = float(sp.sympify(sv.exact))
-    assert computed[sv.key] * sv.si_factor == pytest.approx(exact, rel=1e-9, abs=1e-9)
+    assert value(sv.key, results) == pytest.approx(exact, rel=1e-9, abs=1e-9)
 
 
 @pytest.mark.parametrize("claim", STATED_CLAIMS, ids=lambda c: c.key)
 def test_stated_claim_holds(claim, results):
-    assert check.computed_claims(results)[claim.key] is claim.value
+    assert bool(value(claim.key, results)) is claim.value
 
 
 def test_check_all_reports_every_row_ok(results):
@@ -46,16 +44,32 @@ def test_check_all_reports_every_row_ok(results):
 
 def test_check_detects_a_wrong_stated_value(results, monkeypatch):
     wrong = tuple(
-        type(s)(**{**s.__dict__, "value": s.value + 10 * s.tolerance}) if s.key == "ex1.max_norm" else s for s in STATED
+        type(s)(**{**s.__dict__, "value": s.value + 10 * s.tolerance}) if s.key == "ex1.max_norm_mm" else s
+        for s in STATED
     )
     monkeypatch.setattr(check, "STATED", wrong)
     bad = [r.stated.key for r in check.check_all(results) if not r.ok]
-    assert bad == ["ex1.max_norm"]
+    assert bad == ["ex1.max_norm_mm"]
+
+
+def test_check_detects_a_wrong_claim(results, monkeypatch):
+    flipped = tuple(type(c)(c.key, not c.value) if c.key == "ex3.all_joints_move" else c for c in STATED_CLAIMS)
+    monkeypatch.setattr(check, "STATED_CLAIMS", flipped)
+    assert [r.stated.key for r in check.check_all(results) if not r.ok] == ["ex3.all_joints_move"]
+
+
+def test_a_stated_unit_must_be_the_tables(results, monkeypatch):
+    wrong = tuple(type(s)(**{**s.__dict__, "unit": "m"}) if s.key == "ex1.max_norm_mm" else s for s in STATED)
+    monkeypatch.setattr(check, "STATED", wrong)
+    with pytest.raises(ValueError, match="the exam prints 'm', the table shows 'mm'"):
+        check.check_all(results)
 
 
 def test_longest_segment_is_exactly_sqrt3(results):
     seg = results.ex2.segment
-    assert sp.nsimplify(seg.length**2, tolerance=1e-12) == 3
+    (rA, fA), (rB, fB) = seg.exact_polar(sp.Rational(1, 2), 1, 0, 2 * sp.pi / 3)
+    L = sp.sqrt(rA**2 + rB**2 - 2 * rA * rB * sp.cos(fB - fA))
+    assert sp.simplify(L - sp.sqrt(3)) == 0
     assert seg.length == pytest.approx(float(sp.sqrt(3)), abs=1e-14)
 
 
@@ -68,9 +82,9 @@ def test_trapezoid_time_is_exactly_2sqrt5_plus_tenth():
 
 
 def test_rp_closed_form_q2_is_exact():
-    cf = rp_saturated_closed_form([1, 0], [-0.5, np.sqrt(3) / 2], EX2.V[0])
-    t = cf.t
     V1 = 2 * sp.pi / 9  # 40 deg/s
+    cf = rp_saturated_closed_form([1, 0], [-sp.Rational(1, 2), sp.sqrt(3) / 2], V1)
+    t = cf.t
     assert sp.simplify(cf.q2 - 1 / (sp.cos(V1 * t) + sp.sqrt(3) * sp.sin(V1 * t))) == 0
     assert sp.simplify(cf.s - 2 * sp.sin(V1 * t) / (sp.cos(V1 * t) + sp.sqrt(3) * sp.sin(V1 * t))) == 0
     assert cf.T == 3

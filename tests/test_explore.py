@@ -7,8 +7,8 @@ import pytest
 
 pytest.importorskip("ipywidgets")
 
-from robotics_i.exam import EX1, EX2, EX3, Ex1Data, Ex2Data
-from robotics_i.exercises import solve_ex1, solve_ex2
+from robotics_i.exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
+from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
 from robotics_i.explore import Ex1Explorer, Ex2Explorer, Ex3Explorer
 
 
@@ -34,9 +34,9 @@ def test_ex1_explorer_starts_at_the_exam_and_follows_every_control():
 
 def test_ex2_explorer_reports_the_active_second_limit():
     ex = Ex2Explorer()
-    assert round(ex.result.timing.T, 4) == 3.0 and "joint 2 on 0%" in ex.summary.value
+    assert round(ex.result.timing.T, 4) == 3.0 and "limiting the speed = <b>joint 1</b>" in ex.summary.value
     ex.controls["V2"].value = 0.5
-    assert round(ex.result.timing.T, 4) == 3.4217 and "joint 2 on 42%" in ex.summary.value
+    assert round(ex.result.timing.T, 4) == 3.4217 and "<b>both joints</b>" in ex.summary.value
     ex.controls["q1_range_deg"].value = (0, 90)
     ex.controls["q2_range"].value = (0.2, 1.0)
     expected = solve_ex2(Ex2Data((0.0, np.radians(90)), (0.2, 1.0), (EX2.V[0], 0.5)), closed_form=False)
@@ -47,18 +47,21 @@ def test_ex2_explorer_reports_the_active_second_limit():
 def test_ex2_explorer_survives_a_range_with_no_answer():
     ex = Ex2Explorer()
     ex.controls["q2_range"].value = (0.05, 0.05)  # LO = HI: no workspace
-    assert "no solution" in ex.summary.value and "q2 range" in ex.summary.value
+    assert "no solution" in ex.summary.value and "q2_range" in ex.summary.value
 
 
 def test_ex3_explorer_gains_decide_the_deadline_test_and_tc_the_stability():
     ex = Ex3Explorer()
-    k_min = -np.log(EX3.fraction) / (EX3.deadline_fraction_of_T * ex.result.T)
+    T = ex.result.traj.profile.T
+    k_min = -np.log(EX3.fraction) / (EX3.deadline_fraction_of_T * T)
     ex.controls["k_y"].value = 0.9 * k_min
-    assert not ex.result.meets and "misses" in ex.summary.value
+    assert not ex.result.meets_requirement and "requirement met = <b>no</b>" in ex.summary.value
     ex.controls["k_y"].value = 1.1 * k_min
-    assert ex.result.meets and ex.result.ratio < EX3.fraction
+    assert ex.result.meets_requirement and ex.result.e_ratio_after_deadline < EX3.fraction
     ex.controls["Tc"].value = 0.5
     ex.controls["k_x"].value = 10.0  # k Tc = 5 > 2: the sampled loop is beyond its bound
-    assert not ex.result.stable_d and "beyond the bound" in ex.summary.value
+    assert not ex.result.sampled_stable and "within k &lt; 2/Tc = <b>no</b>" in ex.summary.value
     ex.controls["v_max"].value = 1.0
-    assert ex.result.T == pytest.approx(np.sqrt(5) / 1.0 + 1.0 / EX3.a_max)
+    assert ex.result.traj.profile.T == pytest.approx(np.sqrt(5) / 1.0 + 1.0 / EX3.a_max)
+    expected = solve_ex3(Ex3Data(v_max=1.0), gains=np.array([10.0, 1.1 * k_min, 3.0]), Tc=0.5, n_samples=401)
+    assert ex.result.e_ratio_after_deadline == pytest.approx(expected.e_ratio_after_deadline, rel=1e-12)

@@ -15,6 +15,8 @@ from robotics_i.kinematics import (
     anthropomorphic_arm,
     anthropomorphic_inverse,
     dh_model,
+    exact_increment,
+    is_singular,
     planar_2r_arm,
     planar_rp_arm,
     rp_inverse,
@@ -111,6 +113,48 @@ def test_rp_inverse_after_direct_is_identity(q1, q2):
     assert np.allclose(rp_inverse(arm.p([q1, q2])), [q1, q2], atol=1e-12)
 
 
+@given(a2=length, a3=length, q=st.tuples(angle, angle, angle), dq=st.tuples(*[st.floats(-1e-3, 1e-3)] * 3))
+def test_exact_increment_is_the_difference_without_cancellation(a2, a3, q, dq):
+    import mpmath
+
+    arm = anthropomorphic_arm(a2, a3)
+    got = arm.dp(q, dq)
+    mpmath.mp.dps = 350  # enough digits to resolve q + dq for any increment drawn
+    a2m, a3m = mpmath.mpf(a2), mpmath.mpf(a3)
+
+    def f(t1, t2, t3):
+        rho = a2m * mpmath.cos(t2) + a3m * mpmath.cos(t2 + t3)
+        return [mpmath.cos(t1) * rho, mpmath.sin(t1) * rho, a2m * mpmath.sin(t2) + a3m * mpmath.sin(t2 + t3)]
+
+    qm = [mpmath.mpf(x) for x in q]
+    moved = [mpmath.mpf(x) + mpmath.mpf(d) for x, d in zip(q, dq, strict=True)]
+    exact = [float(b - a) for a, b in zip(f(*qm), f(*moved), strict=True)]
+    scale = (a2 + a3) * max(max(abs(d) for d in dq), 1e-300)
+    assert np.allclose(got, exact, rtol=1e-12, atol=1e-14 * scale)
+
+
+def test_exact_increment_rules():
+    q, dq, u = sp.symbols("q dq u")
+    for e in (sp.cos(q) * sp.sin(2 * q), q**3, sp.sqrt(q + 2), 3 * q + u):
+        inc = exact_increment(e, {q: dq})
+        for qv, dv in ((0.3, 0.1), (-1.2, 0.5)):
+            want = float((e.subs(q, qv + dv) - e.subs(q, qv)).subs(u, 1.0))
+            assert float(inc.subs({q: qv, dq: dv, u: 1.0})) == pytest.approx(want, rel=1e-12)
+    with pytest.raises(NotImplementedError):
+        exact_increment(sp.exp(q), {q: dq})
+
+
+def test_singular_test_is_scale_free_and_sharp():
+    # relative determinant 1e-5: near-singular but regular, at any scale of the arm
+    for L in (1e-60, 1.0, 1e60):
+        arm = anthropomorphic_arm(1.5 * L, L)
+        q = np.array([0.3, 0.2, 1e-5])
+        assert not is_singular(arm.J(q))
+        x = arm.solve_J(q, arm.J(q) @ np.array([1.0, 2.0, 3.0]))
+        assert x == pytest.approx([1.0, 2.0, 3.0], rel=1e-6)
+        assert is_singular(arm.J(np.array([0.3, 0.2, 1e-12])))
+
+
 def test_singular_configuration_raises_instead_of_inf():
     arm = anthropomorphic_arm(1.5, 1.0)
     for q in ([0.3, 0.2, 0.0], [0.0, np.pi / 2, 0.0], [0.1, np.pi / 2 - 0.2, np.pi]):
@@ -125,6 +169,8 @@ def test_singular_configuration_raises_instead_of_inf():
     "call, name",
     [
         (lambda: planar_2r_arm(-1, 1), "l1"),
+        (lambda: planar_2r_arm(1e-300, 1), "l1"),
+        (lambda: anthropomorphic_arm(1.0, 1e200), "a3"),
         (lambda: planar_2r_arm(1, 0), "l2"),
         (lambda: planar_2r_arm("x", 1), "l1"),
         (lambda: anthropomorphic_arm(1, float("nan")), "a3"),

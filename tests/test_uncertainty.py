@@ -54,14 +54,49 @@ def test_corner_structure_and_nonlinear_check():
     assert res.max_norm_nonlinear == pytest.approx(res.max_norm, rel=1e-2)
 
 
-def test_image_polygon_contains_every_image_and_is_the_parallelogram():
-    J = np.array([[-0.0562, 0.0493], [0.2895, 0.1840]])
-    r = [2e-3, 3e-3]
+@pytest.mark.parametrize("J", [[[-0.0562, 0.0493], [0.2895, 0.1840]], [[0.2895, 0.1840], [-0.0562, 0.0493]],
+                               [[1.0, 2.0, -1.0], [0.5, -1.0, 2.0]]])  # fmt: skip
+def test_image_polygon_is_the_convex_image_counter_clockwise(J):
+    J = np.array(J)
+    r = np.array([2e-3, 3e-3, 1e-3])[: J.shape[1]]
     poly = image_polygon(J, r)
-    assert poly.shape == (4, 2)
     x, y = poly[:, 0], poly[:, 1]
     area = 0.5 * np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y)
-    assert area == pytest.approx(abs(np.linalg.det(J)) * 4 * r[0] * r[1])  # counter-clockwise: positive
+    corners = np.array(list(itertools.product((1, -1), repeat=J.shape[1]))) * r @ J.T
+    if J.shape[1] == 2:
+        assert poly.shape == (4, 2)
+        assert area == pytest.approx(abs(np.linalg.det(J)) * 4 * r[0] * r[1])  # counter-clockwise: positive
+    # convex, counter-clockwise, and every image of a corner inside it
+    edges = np.roll(poly, -1, axis=0) - poly
+    assert np.all(edges[:, 0] * np.roll(edges[:, 1], -1) - edges[:, 1] * np.roll(edges[:, 0], -1) > 0)
+    for c in corners:
+        assert np.all(edges[:, 0] * (c[1] - poly[:, 1]) - edges[:, 1] * (c[0] - poly[:, 0]) >= -1e-15)
+
+
+def test_nonlinear_worst_case_is_taken_over_every_corner():
+    # a box so large that the exact displacement is largest at another corner than the linear one
+    arm = planar_2r_arm(1.0, 1.0)
+    q, r = np.array([0.074, 2.83]), np.array([0.081, 0.475])
+    res = worst_case_error(arm, q, r)
+    exact = [np.linalg.norm(arm.p(q + np.array(s) * r) - arm.p(q)) for s in itertools.product((1, -1), repeat=2)]
+    assert res.max_norm_nonlinear == pytest.approx(max(exact), rel=1e-12)
+    assert res.worst.norm_nonlinear < max(exact) * (1 - 1e-3)  # the linear worst corner is not the exact one
+
+
+@pytest.mark.parametrize("pulses", [[2**20, 2**20], [2**40, 2**30], [2**53, 2**53]])
+def test_nonlinear_displacement_keeps_full_precision_for_fine_encoders(pulses):
+    import mpmath
+
+    arm = planar_2r_arm(0.1492, 0.1905)
+    q = np.radians([45.0, -60.0])
+    res = worst_case_error(arm, q, encoder_resolution(pulses))
+    mpmath.mp.dps = 60
+    l1, l2 = (mpmath.mpf(x) for x in arm.values)
+    for c in res.corners:
+        q1, q2, d1, d2 = (mpmath.mpf(float(x)) for x in (*q, *c.dq))
+        dx = l1 * (mpmath.cos(q1 + d1) - mpmath.cos(q1)) + l2 * (mpmath.cos(q1 + q2 + d1 + d2) - mpmath.cos(q1 + q2))
+        dy = l1 * (mpmath.sin(q1 + d1) - mpmath.sin(q1)) + l2 * (mpmath.sin(q1 + q2 + d1 + d2) - mpmath.sin(q1 + q2))
+        assert c.dp_nonlinear == pytest.approx([float(dx), float(dy)], rel=1e-12, abs=1e-30)
 
 
 @pytest.mark.parametrize(
@@ -69,6 +104,8 @@ def test_image_polygon_contains_every_image_and_is_the_parallelogram():
     [
         (lambda: encoder_resolution([0, 4096]), "pulses[0]"),
         (lambda: encoder_resolution([8192, 40.5]), "pulses[1]"),
+        (lambda: encoder_resolution([10**400, 4096]), "pulses[0]"),
+        (lambda: encoder_resolution([2**53 + 1, 4096]), "pulses[0]"),
         (lambda: encoder_resolution([8192], quadrature=3), "quadrature"),
         (lambda: encoder_resolution([[1, 2]]), "pulses"),
         (lambda: worst_case_error(planar_2r_arm(1, 1), [0.0], [1e-3, 1e-3]), "q_hat"),

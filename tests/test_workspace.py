@@ -2,11 +2,11 @@
 
 import numpy as np
 import pytest
-from hypothesis import example, given
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from robotics_i._validate import InvalidParameterError
-from robotics_i.workspace import AnnularSector, longest_segment
+from robotics_i.workspace import AnnularSector, longest_segment, polar_line
 
 
 def inside(ws, P, tol=1e-9):
@@ -50,8 +50,12 @@ sectors = st.builds(
 )
 
 
+@settings(max_examples=80)
 @given(ws=sectors)
 @example(ws=AnnularSector(0.5, 1.0, 0.0, np.radians(120)))  # the exam's
+@example(ws=AnnularSector(0.5, 1.0, 0.0, np.radians(100)))  # narrower than 2 arccos(r/R): corner to corner
+@example(ws=AnnularSector(0.5, 1.0, 0.0, np.radians(70)))  # the outer chord still clears the inner circle
+@example(ws=AnnularSector(0.9, 1.0, 0.0, np.radians(40)))  # narrower than arccos(r/R): the diagonal
 @example(ws=AnnularSector(0.3, 1.0, 0.0, 4.0))  # reflex, tangent family
 @example(ws=AnnularSector(0.9, 1.0, 0.0, 0.3))  # thin: outer to inner corner
 @example(ws=AnnularSector(0.0, 1.0, 0.0, 3.5))  # circular sector wider than pi: a diameter
@@ -65,6 +69,10 @@ def test_longest_segment_is_contained_and_not_beaten_by_brute_force(ws):
     brute = brute_force_longest(ws)
     assert brute <= seg.length + 2e-3 * ws.r_max, f"brute force found {brute}, ours {seg.length} ({seg.family})"
     assert seg.length <= brute + 0.15 * ws.r_max  # the grid finds something close
+    # the path as seen from the base is the same segment
+    ln = seg.line
+    assert ln.L == pytest.approx(seg.length, rel=1e-12)
+    assert np.allclose(ln.point([ln.x_A, ln.x_B]), [seg.A, seg.B], atol=1e-12 * ws.r_max)
 
 
 def test_exam_segment_joins_the_outer_corners_and_touches_the_inner_circle():
@@ -109,11 +117,66 @@ def test_bad_sector_names_the_parameter(args, name):
     assert info.value.parameter == name
 
 
-def test_free_run_bad_input():
-    ws = AnnularSector(0.5, 1.0, 0.0, 1.0)
-    with pytest.raises(InvalidParameterError, match="start"):
-        ws.free_run([0.0, 0.0], [1.0, 0.0])
-    with pytest.raises(InvalidParameterError, match="direction"):
-        ws.free_run([0.75, 0.0], [0.0, 0.0])
+def test_longest_segment_needs_a_sector():
     with pytest.raises(InvalidParameterError, match="ws"):
         longest_segment("sector")
+
+
+turns = st.floats(-50.0, 50.0)
+
+
+@given(ws=sectors, turn=turns)
+def test_turning_the_joint_range_turns_the_segment_and_keeps_its_length(ws, turn):
+    if ws.full_turn:
+        return
+    seg = longest_segment(ws)
+    rot = longest_segment(AnnularSector(ws.r_min, ws.r_max, ws.phi_min + turn, ws.phi_max + turn))
+    assert rot.length == pytest.approx(seg.length, rel=1e-12)
+    assert rot.family == seg.family
+    c, s = np.cos(turn), np.sin(turn)
+    R = np.array([[c, -s], [s, c]])
+    scale = 1e-9 * ws.r_max * (1 + abs(turn))
+    assert np.allclose(rot.A, R @ seg.A, atol=scale) and np.allclose(rot.B, R @ seg.B, atol=scale)
+
+
+@given(ws=sectors)
+def test_mirroring_the_joint_range_mirrors_the_segment(ws):
+    if ws.full_turn:
+        return
+    seg = longest_segment(ws)
+    mir = longest_segment(AnnularSector(ws.r_min, ws.r_max, -ws.phi_max, -ws.phi_min))
+    assert mir.length == seg.length  # the same width and radii: the same arithmetic
+    # its mirror image is a longest segment of the original sector (the same one, unless two tie)
+    flip = np.array([1.0, -1.0])
+    A, B = flip * mir.A, flip * mir.B
+    lam = np.linspace(0, 1, 2001)
+    assert inside(ws, A + lam[:, None] * (B - A), tol=1e-7 * ws.r_max).all()
+    if seg.family == "tangent chord" or (seg.ends[0].startswith("outer") and seg.ends[1].startswith("outer")):
+        assert np.allclose([B, A], [seg.A, seg.B], atol=1e-12 * ws.r_max)  # unique: the mirror swaps A and B
+
+
+@pytest.mark.parametrize("r_min", [1e-13, 1e-50, 1e-100])
+def test_a_tiny_inner_radius_keeps_the_tangent_point_exact(r_min):
+    ws = AnnularSector(r_min, 1.0, 0.0, np.radians(200.0))
+    seg = longest_segment(ws)
+    assert seg.family == "tangent chord" and seg.line.h == r_min  # the distance is the datum itself
+    assert np.hypot(*seg.touch) == pytest.approx(r_min, rel=1e-15)
+
+
+def test_exact_endpoints_from_exact_data():
+    import sympy as sp
+
+    seg = longest_segment(AnnularSector(0.6, 1.0, 0.0, 2 * np.pi))
+    (rA, fA), (_, fB) = seg.exact_polar(sp.Rational(3, 5), 1, 0, 2 * sp.pi)
+    assert rA == 1 and sp.simplify(sp.cos(fB - fA) - (2 * sp.Rational(3, 5) ** 2 - 1)) == 0
+    assert float(sp.sqrt(2 - 2 * sp.cos(fB - fA))) == pytest.approx(seg.length, rel=1e-14)
+
+
+def test_polar_line_of_two_points():
+    ln = polar_line(1.0, 0.0, 1.0, 2 * np.pi / 3)
+    assert ln.h == pytest.approx(0.5, rel=1e-15) and ln.sigma == 1
+    assert ln.x_A == pytest.approx(-np.sqrt(3) / 2) and ln.L == pytest.approx(np.sqrt(3))
+    back = polar_line(1.0, 2 * np.pi / 3, 1.0, 0.0)
+    assert back.sigma == -1 and back.h == pytest.approx(ln.h)
+    with pytest.raises(InvalidParameterError, match="phi_B"):
+        polar_line(1.0, 0.0, 1.0, np.pi)

@@ -19,7 +19,7 @@ from robotics_i.timing import JointPath, min_time_velocity_limited  # noqa: E402
 
 
 def toppra_time(path: JointPath, V, sd0, sd1, n=2000):
-    ss = np.linspace(0.0, path.L, n + 1)
+    ss = np.linspace(path.lo, path.hi, n + 1)
     spline = ta.SplineInterpolator(ss, path.q_of(ss))
     vel = constraint.JointVelocityConstraint(np.vstack([-np.asarray(V), np.asarray(V)]).T)
     instance = algo.TOPPRA([vel], spline, gridpoints=ss, parametrizer="ParametrizeConstAccel")
@@ -29,9 +29,9 @@ def toppra_time(path: JointPath, V, sd0, sd1, n=2000):
 
 
 def test_exam_path_time_matches_toppra_and_the_exact_3s():
-    res = solve_ex2(closed_form=False)
+    res = solve_ex2(closed_form=False)  # the closed-form timing of the RP line
     tm = res.timing
-    T_ta = toppra_time(res.path, tm.V, float(tm.sdot_max(0.0)), float(tm.sdot_max(res.path.L)))
+    T_ta = toppra_time(res.path, tm.V, float(tm.sdot_max(res.path.lo)), float(tm.sdot_max(res.path.hi)))
     assert tm.T == pytest.approx(3.0, abs=1e-12)
     assert T_ta == pytest.approx(3.0, rel=2e-3)
     assert abs(tm.T - 3.0) < abs(T_ta - 3.0)

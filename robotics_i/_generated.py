@@ -1,0 +1,284 @@
+"""Numeric source of the package's formulas, generated from their sympy expressions. Do not edit.
+
+Regenerate with ``python -m robotics_i._codegen``; ``tests/test_codegen.py`` checks that this file is
+exactly what the current expressions give.
+"""
+
+# ruff: noqa
+# fmt: off
+import math
+import numpy
+
+def f_anthropomorphic_3r__J(q1, q2, q3, a2, a3, d1):
+    x0 = numpy.sin(q1)
+    x1 = q2 + q3
+    x2 = a3*numpy.cos(x1)
+    x3 = a2*numpy.cos(q2) + x2
+    x4 = numpy.cos(q1)
+    x5 = a3*numpy.sin(x1)
+    x6 = a2*numpy.sin(q2) + x5
+    return [-x0*x3, -x4*x6, -x4*x5, x3*x4, -x0*x6, -x0*x5, 0, x3, x2]
+
+def f_anthropomorphic_3r__det_J(q1, q2, q3, a2, a3, d1):
+    return [-a2*a3*(a2*numpy.cos(q2) + a3*numpy.cos(q2 + q3))*numpy.sin(q3)]
+
+def f_anthropomorphic_3r__dp(q1, q2, q3, dq1, dq2, dq3, a2, a3, d1):
+    x0 = (1/2)*dq1
+    x1 = q1 + x0
+    x2 = 2*(a2*numpy.cos(q2) + a3*numpy.cos(q2 + q3))*numpy.sin(x0)
+    x3 = dq1 + q1
+    x4 = (1/2)*dq2
+    x5 = q2 + x4
+    x6 = 2*a2*numpy.sin(x4)
+    x7 = (1/2)*dq3
+    x8 = q3 + x5 + x7
+    x9 = 2*a3*numpy.sin(x4 + x7)
+    x10 = -x6*numpy.sin(x5) - x9*numpy.sin(x8)
+    return [x10*numpy.cos(x3) - x2*numpy.sin(x1), x10*numpy.sin(x3) + x2*numpy.cos(x1), x6*numpy.cos(x5) + x9*numpy.cos(x8)]
+
+def f_anthropomorphic_3r__inverse(p_x, p_y, p_z, a2, a3, d1, sigma_s, sigma_e):
+    x0 = -d1 + p_z
+    x1 = p_x**2 + p_y**2
+    x2 = a2**2
+    x3 = a3**2
+    x4 = sigma_s**2*x1 + x0**2 - x2 - x3
+    x5 = sigma_e*numpy.sqrt(abs(1 - 1/4*x4**2/(x2*x3)))
+    x6 = (1/2)*x4/a2
+    return [numpy.arctan2(p_y*sigma_s, p_x*sigma_s), numpy.arctan2(x0, sigma_s*numpy.sqrt(x1)) - numpy.arctan2(a3*x5, a2 + x6), numpy.arctan2(x5, x6/a3)]
+
+def f_anthropomorphic_3r__inverse_c3(p_x, p_y, p_z, a2, a3, d1, sigma_s, sigma_e):
+    return [(1/2)*(-a2**2 - a3**2 + sigma_s**2*(p_x**2 + p_y**2) + (-d1 + p_z)**2)/(a2*a3)]
+
+def f_anthropomorphic_3r__origins(q1, q2, q3, a2, a3, d1):
+    x0 = numpy.cos(q1)
+    x1 = a2*numpy.cos(q2)
+    x2 = q2 + q3
+    x3 = a3*numpy.cos(x2) + x1
+    x4 = numpy.sin(q1)
+    x5 = a2*numpy.sin(q2) + d1
+    return [0, 0, x0*x1, x0*x3, 0, 0, x1*x4, x3*x4, 0, d1, x5, a3*numpy.sin(x2) + x5]
+
+def f_anthropomorphic_3r__p(q1, q2, q3, a2, a3, d1):
+    x0 = q2 + q3
+    x1 = a2*numpy.cos(q2) + a3*numpy.cos(x0)
+    return [x1*numpy.cos(q1), x1*numpy.sin(q1), a2*numpy.sin(q2) + a3*numpy.sin(x0) + d1]
+
+def f_anthropomorphic_3r__pJ(q1, q2, q3, a2, a3, d1):
+    x0 = math.cos(q1)
+    x1 = q2 + q3
+    x2 = a3*math.cos(x1)
+    x3 = a2*math.cos(q2) + x2
+    x4 = x0*x3
+    x5 = math.sin(q1)
+    x6 = x3*x5
+    x7 = a3*math.sin(x1)
+    x8 = a2*math.sin(q2) + x7
+    return [x4, x6, d1 + x8, -x6, -x0*x8, -x0*x7, x4, -x5*x8, -x5*x7, 0, x3, x2]
+
+def f_error_dynamics__k_min(f, t_d):
+    return [-numpy.log(f)/t_d]
+
+def f_planar_2r__J(q1, q2, l1, l2):
+    x0 = q1 + q2
+    x1 = l2*numpy.sin(x0)
+    x2 = l2*numpy.cos(x0)
+    return [-l1*numpy.sin(q1) - x1, -x1, l1*numpy.cos(q1) + x2, x2]
+
+def f_planar_2r__det_J(q1, q2, l1, l2):
+    return [l1*l2*numpy.sin(q2)]
+
+def f_planar_2r__dp(q1, q2, dq1, dq2, l1, l2):
+    x0 = (1/2)*dq1
+    x1 = q1 + x0
+    x2 = 2*l1*numpy.sin(x0)
+    x3 = (1/2)*dq2
+    x4 = q2 + x1 + x3
+    x5 = 2*l2*numpy.sin(x0 + x3)
+    return [-x2*numpy.sin(x1) - x5*numpy.sin(x4), x2*numpy.cos(x1) + x5*numpy.cos(x4)]
+
+def f_planar_2r__origins(q1, q2, l1, l2):
+    x0 = l1*numpy.cos(q1)
+    x1 = q1 + q2
+    x2 = l1*numpy.sin(q1)
+    return [0, x0, l2*numpy.cos(x1) + x0, 0, x2, l2*numpy.sin(x1) + x2]
+
+def f_planar_2r__p(q1, q2, l1, l2):
+    x0 = q1 + q2
+    return [l1*numpy.cos(q1) + l2*numpy.cos(x0), l1*numpy.sin(q1) + l2*numpy.sin(x0)]
+
+def f_planar_2r__pJ(q1, q2, l1, l2):
+    x0 = q1 + q2
+    x1 = l2*math.cos(x0)
+    x2 = l1*math.cos(q1) + x1
+    x3 = l2*math.sin(x0)
+    x4 = l1*math.sin(q1) + x3
+    return [x2, x4, -x4, -x3, x2, x1]
+
+def f_planar_rp__J(q1, q2):
+    x0 = numpy.sin(q1)
+    x1 = numpy.cos(q1)
+    return [-q2*x0, x1, q2*x1, x0]
+
+def f_planar_rp__det_J(q1, q2):
+    return [-q2]
+
+def f_planar_rp__dp(q1, q2, dq1, dq2):
+    x0 = dq1 + q1
+    x1 = (1/2)*dq1
+    x2 = q1 + x1
+    x3 = 2*q2*numpy.sin(x1)
+    return [dq2*numpy.cos(x0) - x3*numpy.sin(x2), dq2*numpy.sin(x0) + x3*numpy.cos(x2)]
+
+def f_planar_rp__inverse(p_x, p_y):
+    return [numpy.arctan2(p_y, p_x), numpy.sqrt(p_x**2 + p_y**2)]
+
+def f_planar_rp__origins(q1, q2):
+    return [0, 0, q2*numpy.cos(q1), 0, 0, q2*numpy.sin(q1)]
+
+def f_planar_rp__p(q1, q2):
+    return [q2*numpy.cos(q1), q2*numpy.sin(q1)]
+
+def f_planar_rp__pJ(q1, q2):
+    x0 = math.cos(q1)
+    x1 = q2*x0
+    x2 = math.sin(q1)
+    x3 = q2*x2
+    return [x1, x3, -x3, x0, x1, x2]
+
+def f_rp_closed_form(t, A_x, A_y, u_x, u_y, V_1, q_1A, sigma):
+    x0 = V_1*sigma
+    x1 = t*x0
+    x2 = q_1A + x1
+    x3 = A_x*u_y - A_y*u_x
+    x4 = numpy.sin(x2)
+    x5 = numpy.cos(x2)
+    x6 = u_x*x4 - u_y*x5
+    x7 = x6**(-1.0)
+    x8 = x0*x3
+    return [x2, -x3*x7, x7*(-A_x*x4 + A_y*x5), x8*(u_x*x5 + u_y*x4)/x6**2, x8/(u_x**2*x4**2 - u_x*u_y*numpy.sin(2*q_1A + 2*x1) + u_y**2*x5**2)]
+
+def f_rp_line__dq(x, h, psi, sigma):
+    x0 = h**2 + x**2
+    return [h*sigma/x0, x/numpy.sqrt(x0)]
+
+def f_rp_line__q(x, h, psi, sigma):
+    return [psi + sigma*numpy.arctan2(x, h), numpy.sqrt(h**2 + x**2)]
+
+def f_trapezoid__point(t, L, a_max, v_peak, T_s, T):
+    x0 = (t < 0)
+    x1 = (1/2)*a_max
+    x2 = (T_s > t)
+    x3 = -t
+    x4 = (t < T - T_s)
+    x5 = T + x3
+    x6 = (T > t)
+    return [((0) if x0 else (t**2*x1) if x2 else (v_peak*(-1/2*T_s - x3)) if x4 else (L - x1*x5**2) if x6 else (L)), ((0) if x0 else (a_max*t) if x2 else (v_peak) if x4 else (a_max*x5) if x6 else (0))]
+
+def f_trapezoid__profile(t, L, a_max, v_peak, T_s, T):
+    x0 = numpy.less(t, 0)
+    x1 = (1/2)*a_max
+    x2 = numpy.greater(T_s, t)
+    x3 = -t
+    x4 = numpy.less(t, T - T_s)
+    x5 = T + x3
+    x6 = numpy.greater(T, t)
+    return [numpy.select([x0,x2,x4,x6,True], [0,t**2*x1,v_peak*(-1/2*T_s - x3),L - x1*x5**2,L], default=numpy.nan), numpy.select([x0,x2,x4,x6,True], [0,a_max*t,v_peak,a_max*x5,0], default=numpy.nan), numpy.select([x0,x2,x4,x6,True], [0,a_max,0,-a_max,0], default=numpy.nan)]
+
+def f_trapezoid__timing(L, v_max, a_max):
+    x0 = a_max**(-1.0)
+    x1 = v_max*x0
+    x2 = numpy.sqrt(L)
+    x3 = numpy.sqrt(a_max)
+    x4 = x2/x3
+    return [L/v_max + x1, x1, 2*x4, x4, x2*x3, v_max**2*x0]
+
+FUNCTIONS = {
+    'anthropomorphic_3r.J': f_anthropomorphic_3r__J,
+    'anthropomorphic_3r.det_J': f_anthropomorphic_3r__det_J,
+    'anthropomorphic_3r.dp': f_anthropomorphic_3r__dp,
+    'anthropomorphic_3r.inverse': f_anthropomorphic_3r__inverse,
+    'anthropomorphic_3r.inverse_c3': f_anthropomorphic_3r__inverse_c3,
+    'anthropomorphic_3r.origins': f_anthropomorphic_3r__origins,
+    'anthropomorphic_3r.p': f_anthropomorphic_3r__p,
+    'anthropomorphic_3r.pJ': f_anthropomorphic_3r__pJ,
+    'error_dynamics.k_min': f_error_dynamics__k_min,
+    'planar_2r.J': f_planar_2r__J,
+    'planar_2r.det_J': f_planar_2r__det_J,
+    'planar_2r.dp': f_planar_2r__dp,
+    'planar_2r.origins': f_planar_2r__origins,
+    'planar_2r.p': f_planar_2r__p,
+    'planar_2r.pJ': f_planar_2r__pJ,
+    'planar_rp.J': f_planar_rp__J,
+    'planar_rp.det_J': f_planar_rp__det_J,
+    'planar_rp.dp': f_planar_rp__dp,
+    'planar_rp.inverse': f_planar_rp__inverse,
+    'planar_rp.origins': f_planar_rp__origins,
+    'planar_rp.p': f_planar_rp__p,
+    'planar_rp.pJ': f_planar_rp__pJ,
+    'rp_closed_form': f_rp_closed_form,
+    'rp_line.dq': f_rp_line__dq,
+    'rp_line.q': f_rp_line__q,
+    'trapezoid.point': f_trapezoid__point,
+    'trapezoid.profile': f_trapezoid__profile,
+    'trapezoid.timing': f_trapezoid__timing,
+}
+SHAPES = {
+    'anthropomorphic_3r.J': (3, 3),
+    'anthropomorphic_3r.det_J': (),
+    'anthropomorphic_3r.dp': (3, 1),
+    'anthropomorphic_3r.inverse': (3, 1),
+    'anthropomorphic_3r.inverse_c3': (),
+    'anthropomorphic_3r.origins': (3, 4),
+    'anthropomorphic_3r.p': (3, 1),
+    'anthropomorphic_3r.pJ': (12,),
+    'error_dynamics.k_min': (),
+    'planar_2r.J': (2, 2),
+    'planar_2r.det_J': (),
+    'planar_2r.dp': (2, 1),
+    'planar_2r.origins': (2, 3),
+    'planar_2r.p': (2, 1),
+    'planar_2r.pJ': (6,),
+    'planar_rp.J': (2, 2),
+    'planar_rp.det_J': (),
+    'planar_rp.dp': (2, 1),
+    'planar_rp.inverse': (2, 1),
+    'planar_rp.origins': (2, 3),
+    'planar_rp.p': (2, 1),
+    'planar_rp.pJ': (6,),
+    'rp_closed_form': (5,),
+    'rp_line.dq': (2, 1),
+    'rp_line.q': (2, 1),
+    'trapezoid.point': (2,),
+    'trapezoid.profile': (3,),
+    'trapezoid.timing': (6,),
+}
+KINDS = {
+    'anthropomorphic_3r.J': 'batch',
+    'anthropomorphic_3r.det_J': 'batch',
+    'anthropomorphic_3r.dp': 'batch',
+    'anthropomorphic_3r.inverse': 'batch',
+    'anthropomorphic_3r.inverse_c3': 'batch',
+    'anthropomorphic_3r.origins': 'batch',
+    'anthropomorphic_3r.p': 'batch',
+    'anthropomorphic_3r.pJ': 'point',
+    'error_dynamics.k_min': 'batch',
+    'planar_2r.J': 'batch',
+    'planar_2r.det_J': 'batch',
+    'planar_2r.dp': 'batch',
+    'planar_2r.origins': 'batch',
+    'planar_2r.p': 'batch',
+    'planar_2r.pJ': 'point',
+    'planar_rp.J': 'batch',
+    'planar_rp.det_J': 'batch',
+    'planar_rp.dp': 'batch',
+    'planar_rp.inverse': 'batch',
+    'planar_rp.origins': 'batch',
+    'planar_rp.p': 'batch',
+    'planar_rp.pJ': 'point',
+    'rp_closed_form': 'batch',
+    'rp_line.dq': 'batch',
+    'rp_line.q': 'batch',
+    'trapezoid.point': 'point',
+    'trapezoid.profile': 'batch',
+    'trapezoid.timing': 'batch',
+}

@@ -1,0 +1,86 @@
+"""Every tolerance and numeric domain of the package, in one place.
+
+A tolerance is *relative* wherever the quantity it judges has a scale (a length of the arm, a length of
+the path, the size of a command), so that a decision does not change when the data are scaled or the
+motion is run faster or slower. Each constant says what it decides and relative to what.
+
+Examples
+--------
+>>> from robotics_i import tolerances as tol
+>>> tol.SINGULAR_REL
+1e-09
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "ANSWER_REL",
+    "EXACT_REL",
+    "MAGNITUDE",
+    "MAX_PULSES",
+    "MAX_STIFFNESS",
+    "MOTION_REL",
+    "REST_REL",
+    "SHARE_TOL",
+    "SINGULAR_REL",
+    "TIE_REL",
+    "ZERO_ERROR_REL",
+]
+
+# --------------------------------------------------------------------------- domain
+
+#: Lengths (m), speeds (m/s, rad/s) and accelerations accepted by the solvers: positive and within this
+#: range, so that every product of up to three of them (a determinant of a 3 x 3 Jacobian, a squared
+#: radius) is a normal floating-point number. Outside it the solvers refuse the datum by name.
+MAGNITUDE: tuple[float, float] = (1e-100, 1e100)
+
+#: Largest encoder pulse count per turn accepted: integers up to 2**53 are exact in floating point.
+MAX_PULSES: int = 2**53
+
+#: Largest product of a gain and the nominal motion time, ``k T``, that the closed loop is simulated with
+#: (the smallest gains give ``k T = -ln(fraction) / deadline_fraction_of_T``): beyond it the error dies out
+#: within ``1e-10 T`` and the loop is refused as too stiff to integrate faithfully.
+MAX_STIFFNESS: float = 1e10
+
+# --------------------------------------------------------------------------- kinematics and geometry
+
+#: A square Jacobian is singular when ``|det J|`` is at most this fraction of the product of its column
+#: norms (1 for orthogonal columns, 0 for dependent ones). For the anthropomorphic arm, whose relative
+#: determinant is ``a2 |sin q3| / |p - shoulder|``, a configuration is singular when ``|sin q3|`` is at most
+#: this, or when its distance from the axis of joint 1 is at most this fraction of the arm's size. Scale-free.
+SINGULAR_REL: float = 1e-9
+
+#: Two candidate answers whose lengths (or angles) differ by at most this fraction are a tie; a point is on
+#: a boundary when its distance from it is at most this fraction of the workspace's outer radius.
+TIE_REL: float = 1e-9
+
+# --------------------------------------------------------------------------- timing
+
+#: A joint counts as saturated on "the whole path" when the other joints together are saturated on at most
+#: this fraction of the path length.
+SHARE_TOL: float = 1e-9
+
+# --------------------------------------------------------------------------- control
+
+#: A component of the initial Cartesian error counts as zero when it is at most this fraction of the
+#: arm's size (rounding in ``f(q0)`` does not make an axis constrained).
+ZERO_ERROR_REL: float = 1e-12
+
+#: A joint is at rest at ``t = 0`` when its share of the initial command, measured as the Cartesian speed
+#: it produces (``|J_i| |qdot_i(0)|``), is at most this fraction of the commanded Cartesian speed.
+#: Independent of time scaling and of the arm's size.
+REST_REL: float = 1e-9
+
+#: A joint moves during the task when its excursion exceeds this: radians for a revolute joint, this
+#: fraction of the arm's size for a prismatic one. Far above the integrator's error (about 1e-10), far
+#: below any motion a task asks for; independent of time scaling (the excursion is a distance in joint space).
+MOTION_REL: float = 1e-6
+
+# --------------------------------------------------------------------------- checking answers
+
+#: A stated value with an exact form (such as sqrt(3)) must match it to this relative precision.
+EXACT_REL: float = 1e-9
+
+#: A reader's answer is right when it is within half a unit of the last digit the book prints, or within
+#: this fraction of the value (three significant figures), whichever is larger.
+ANSWER_REL: float = 2e-3

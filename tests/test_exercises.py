@@ -1,0 +1,256 @@
+"""Any data of the exam's kind: answers that behave as the physics says, or a clear refusal; never a hang.
+
+Metamorphic properties on the public solvers' default paths (hypothesis): turning, mirroring and scaling
+the data changes the answers exactly as it must; every call has a time budget, so a hang fails fast.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from conftest import budget
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from robotics_i._validate import InvalidParameterError
+from robotics_i.exam import EX1, EX3, Ex1Data, Ex2Data, Ex3Data
+from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
+from robotics_i.kinematics import SingularConfigurationError, anthropomorphic_arm, anthropomorphic_inverse
+
+DEG = math.pi / 180
+
+
+def log_uniform(lo, hi):
+    return st.floats(math.log10(lo), math.log10(hi)).map(lambda e: 10.0**e)
+
+
+# --------------------------------------------------------------------------- exercise 1
+
+
+@given(c=log_uniform(1e-30, 1e30), theta=st.tuples(st.floats(-3, 3), st.floats(-3, 3)))
+def test_ex1_scaling_the_arm_scales_the_errors(c, theta):
+    base = solve_ex1(Ex1Data(theta_hat=theta))
+    big = solve_ex1(Ex1Data(EX1.l1 * c, EX1.l2 * c, theta_hat=theta))
+    assert big.uncertainty.max_norm == pytest.approx(c * base.uncertainty.max_norm, rel=1e-12)
+    assert big.uncertainty.max_norm_nonlinear == pytest.approx(c * base.uncertainty.max_norm_nonlinear, rel=1e-12)
+    assert big.worst_same_signs == base.worst_same_signs
+
+
+@given(k=st.integers(1, 30))
+def test_ex1_twice_the_pulses_halves_the_linear_error(k):
+    a = solve_ex1(Ex1Data(pulses=(1024 * k, 512 * k)))
+    b = solve_ex1(Ex1Data(pulses=(2048 * k, 1024 * k)))
+    assert b.uncertainty.max_norm == pytest.approx(a.uncertainty.max_norm / 2, rel=1e-14)
+
+
+# --------------------------------------------------------------------------- exercise 2
+
+
+ex2_data = st.builds(
+    lambda lo, w, r, ratio, v1, v2: Ex2Data((lo, lo + w), (r, r * ratio), (v1, v2)),
+    st.floats(-10.0, 10.0),
+    st.floats(0.01, 2 * math.pi),
+    log_uniform(1e-6, 1e3),
+    st.one_of(log_uniform(1.0001, 1e4), log_uniform(1e6, 1e14)),
+    log_uniform(1e-3, 1e3),
+    log_uniform(1e-3, 1e3),
+)
+
+
+def solved2(data):
+    with budget():
+        return solve_ex2(data, closed_form=False)
+
+
+@settings(max_examples=80)
+@given(data=ex2_data, turn=st.floats(-20.0, 20.0))
+def test_ex2_turning_the_joint_range_leaves_L_T_and_the_limiting_joint(data, turn):
+    a = solved2(data)
+    b = solved2(Ex2Data((data.q1_range[0] + turn, data.q1_range[1] + turn), data.q2_range, data.V))
+    assert b.segment.length == pytest.approx(a.segment.length, rel=1e-12)
+    assert b.timing.T == pytest.approx(a.timing.T, rel=1e-9)
+    assert b.limiting_joints == a.limiting_joints
+    c, s = math.cos(turn), math.sin(turn)
+    rot = np.array([[c, -s], [s, c]])
+    r = data.q2_range[1]
+    assert np.allclose(b.segment.A, rot @ a.segment.A, atol=1e-9 * r * (1 + abs(turn)))
+    assert np.allclose(b.segment.B, rot @ a.segment.B, atol=1e-9 * r * (1 + abs(turn)))
+
+
+@settings(max_examples=60)
+@given(data=ex2_data, c=log_uniform(1e-40, 1e40))
+def test_ex2_scaling_the_radii_and_V2_leaves_T(data, c):
+    a = solved2(data)
+    b = solved2(Ex2Data(data.q1_range, (data.q2_range[0] * c, data.q2_range[1] * c), (data.V[0], data.V[1] * c)))
+    assert b.timing.T == pytest.approx(a.timing.T, rel=1e-9)
+    assert b.segment.length == pytest.approx(c * a.segment.length, rel=1e-12)
+    assert b.limiting_joints == a.limiting_joints
+
+
+@settings(max_examples=60)
+@given(data=ex2_data, c=log_uniform(1e-30, 1e30))
+def test_ex2_faster_joints_divide_T(data, c):
+    a = solved2(data)
+    b = solved2(Ex2Data(data.q1_range, data.q2_range, (data.V[0] * c, data.V[1] * c)))
+    assert b.timing.T == pytest.approx(a.timing.T / c, rel=1e-9)
+    assert b.limiting_joints == a.limiting_joints
+
+
+@settings(max_examples=60)
+@given(data=ex2_data)
+def test_ex2_mirroring_the_joint_range_leaves_L_and_T(data):
+    a = solved2(data)
+    lo, hi = data.q1_range
+    b = solved2(Ex2Data((-hi, -lo), data.q2_range, data.V))
+    assert b.segment.length == a.segment.length
+    assert b.timing.T == pytest.approx(a.timing.T, rel=1e-12)
+
+
+@settings(max_examples=80)
+@given(data=ex2_data)
+def test_ex2_time_is_never_below_what_each_joint_needs(data):
+    res = solved2(data)
+    V1, V2 = data.V
+    x = np.concatenate([[res.path.lo], res.timing.breaks, [0.0] if res.path.lo < 0 < res.path.hi else [],
+                        [res.path.hi]])  # fmt: skip
+    q = res.path.q_of(np.sort(x))
+    turn, travel = np.abs(np.diff(q[:, 0])).sum(), np.abs(np.diff(q[:, 1])).sum()  # total variations
+    assert res.timing.T >= turn / V1 * (1 - 1e-12) and res.timing.T >= travel / V2 * (1 - 1e-12)
+    assert res.timing.T <= (turn / V1 + travel / V2) * (1 + 1e-12)  # one joint at a time would do
+    assert math.isfinite(res.min_path_speed) and res.min_path_speed > 0
+    assert np.all(res.max_abs_qdot <= np.array(data.V) * (1 + 1e-12))
+
+
+@pytest.mark.parametrize("r_min", [1e-13, 1e-20, 1e-60, 1e-100])
+def test_ex2_wide_sector_with_a_tiny_inner_radius(r_min):
+    # at least 180 deg wide: the segment passes by the base, where joint 1 must turn by about pi
+    res = solved2(Ex2Data((0.0, 200 * DEG), (r_min, 1.0), (40 * DEG, 1.5)))
+    sweep = abs(res.q_B[0] - res.q_A[0])
+    assert sweep == pytest.approx(math.pi, abs=1e-6)
+    assert res.timing.T >= sweep / (40 * DEG) * (1 - 1e-12)
+    assert res.limiting_joints == (0, 1)
+
+
+# --------------------------------------------------------------------------- exercise 3
+
+
+@st.composite
+def ex3_data(draw):
+    a2, a3 = draw(st.floats(0.5, 2.0)), draw(st.floats(0.5, 2.0))
+    lo, hi = abs(a2 - a3), a2 + a3
+    r = draw(st.floats(lo + 0.2 * (hi - lo), lo + 0.85 * (hi - lo)))
+    phi, el = draw(st.floats(-math.pi, math.pi)), draw(st.floats(-1.0, 1.0))
+    A = r * np.array([math.cos(el) * math.cos(phi), math.cos(el) * math.sin(phi), math.sin(el)])
+    B = A + np.array([draw(st.floats(-1.0, 1.0)) for _ in range(3)])
+    q_A = anthropomorphic_inverse(A, anthropomorphic_arm(a2, a3), elbow=draw(st.sampled_from(["down", "up"])))
+    theta0 = q_A + np.array([draw(st.floats(-0.3, 0.3)) for _ in range(3)])
+    return Ex3Data(a2, a3, tuple(A), tuple(B), draw(log_uniform(0.05, 5.0)), draw(log_uniform(0.05, 50.0)),
+                   tuple(theta0), draw(st.sampled_from([0.01, 0.05, 0.2])), draw(st.floats(0.05, 0.9)))  # fmt: skip
+
+
+def outcome(data):
+    """The solved exercise, or the name of the datum it was refused for."""
+    try:
+        with budget():
+            return solve_ex3(data, n_samples=301)
+    except (InvalidParameterError, SingularConfigurationError) as exc:
+        assert exc.parameter in {"A", "B", "A, B", "theta0", "v_max", "a_max", "a2", "a3", "L"}, exc.parameter
+        return exc.parameter
+
+
+def same_answers(a, b, time_factor=1.0, length_factor=1.0):
+    if isinstance(a, str) or isinstance(b, str):
+        assert a == b, (a, b)
+        return
+    assert b.traj.profile.T == pytest.approx(a.traj.profile.T * time_factor, rel=1e-9)
+    prof = a.traj.profile
+    if abs(prof.L - prof.L_min_cruise) > 1e-9 * prof.L:  # at L = v^2 / a both forms are one profile
+        assert b.traj.profile.kind == prof.kind
+    for ka, kb in zip(a.k_min, b.k_min, strict=True):
+        assert (ka is None) == (kb is None) and (ka is None or kb == pytest.approx(ka / time_factor, rel=1e-9))
+    assert b.joints_move == a.joints_move
+    assert b.joints_at_rest_at_start == a.joints_at_rest_at_start
+    assert b.error_stays_zero == a.error_stays_zero
+    assert b.regularity.relative_margin == pytest.approx(a.regularity.relative_margin, rel=1e-6, abs=1e-9)
+    if a.e_ratio_at_deadline is None or b.e_ratio_at_deadline is None:
+        assert a.e_ratio_at_deadline is b.e_ratio_at_deadline
+    else:
+        assert b.e_ratio_at_deadline == pytest.approx(a.e_ratio_at_deadline, rel=1e-6)
+    assert np.allclose(b.e0, a.e0 * length_factor, atol=1e-12 * length_factor)
+
+
+@settings(max_examples=25)
+@given(data=ex3_data(), c=log_uniform(1e-4, 1e4))
+def test_ex3_running_the_task_faster_scales_T_and_changes_no_verdict(data, c):
+    a = outcome(data)
+    b = outcome(Ex3Data(**{**data.__dict__, "v_max": data.v_max * c, "a_max": data.a_max * c * c}))
+    same_answers(a, b, time_factor=1 / c)
+
+
+@settings(max_examples=25)
+@given(data=ex3_data(), c=log_uniform(1e-30, 1e30))
+def test_ex3_scaling_every_length_changes_no_time_and_no_verdict(data, c):
+    a = outcome(data)
+    scaled = {"a2": data.a2 * c, "a3": data.a3 * c, "A": tuple(np.array(data.A) * c), "B": tuple(np.array(data.B) * c),
+              "v_max": data.v_max * c, "a_max": data.a_max * c}  # fmt: skip
+    b = outcome(Ex3Data(**{**data.__dict__, **scaled}))
+    same_answers(a, b, length_factor=c)
+
+
+@settings(max_examples=25)
+@given(data=ex3_data(), turn=st.floats(-math.pi, math.pi))
+def test_ex3_turning_the_task_about_z0_changes_no_answer(data, turn):
+    c, s = math.cos(turn), math.sin(turn)
+    Rz = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    th = np.array(data.theta0) + np.array([turn, 0, 0])
+    moved = {"A": tuple(Rz @ data.A), "B": tuple(Rz @ data.B), "theta0": tuple(th)}
+    a, b = outcome(data), outcome(Ex3Data(**{**data.__dict__, **moved}))
+    if isinstance(a, str) or isinstance(b, str):
+        assert a == b
+        return
+    # turning the coordinates rounds them: a path much shorter than its distance from the base feels it
+    rel = 1e-12 + 1e-14 * np.linalg.norm(data.A) / a.traj.profile.L
+    assert b.traj.profile.T == pytest.approx(a.traj.profile.T, rel=rel)
+    assert b.joints_move == a.joints_move and b.joints_at_rest_at_start == a.joints_at_rest_at_start
+    assert np.allclose(b.e0, Rz @ a.e0, atol=1e-12)
+
+
+def test_ex3_a_slow_motion_answers_as_the_exams():
+    for c in (1e-6, 1.0, 1e6):
+        res = solve_ex3(Ex3Data(v_max=EX3.v_max * c, a_max=EX3.a_max * c * c), n_samples=301)
+        assert res.joints_move == (True, True, True) and res.joints_at_rest_at_start == (True, False, False)
+        assert res.k_min[1] == pytest.approx(2.6208601870451305 * c, rel=1e-12)
+
+
+def test_ex3_a_start_next_to_the_stretched_arm_is_regular_and_answered():
+    res = solve_ex3(Ex3Data(theta0=(-math.pi / 2, 0.0, 1e-7)), n_samples=301)
+    assert res.regularity.motion_sin_q3 == pytest.approx(1e-7, rel=1e-3)
+    assert res.joints_at_rest_at_start == (True, False, False) and all(res.joints_move)
+
+
+@pytest.mark.parametrize("data, cause", [
+    (Ex3Data(A=(-1.0, 0.0, 1.0), B=(1.0, 0.0, 1.0)), "A, B"),  # through the axis of joint 1
+    (Ex3Data(A=(-1.0, 1e-12, 1.0), B=(1.0, 1e-12, 1.0)), "A, B"),  # within 1e-12 m of it
+    (Ex3Data(theta0=(-math.pi / 2, 0.0, 0.0)), "theta0"),  # a stretched elbow at the start
+    (Ex3Data(theta0=(-math.pi / 2, math.atan(1.5), math.pi / 2)), "theta0"),  # on the axis at the start
+])  # fmt: skip
+def test_ex3_a_singular_motion_is_refused_naming_its_cause(data, cause):
+    with pytest.raises(SingularConfigurationError) as info:
+        solve_ex3(data, n_samples=101)
+    assert info.value.parameter == cause
+
+
+def test_ex3_a_path_near_but_off_the_axis_is_regular():
+    # 1e-6 of the arm's size from the axis of joint 1: close, but far above the singular tolerance
+    res = solve_ex3(Ex3Data(A=(-1.0, 2.5e-6, 1.0), B=(1.0, 2.5e-6, 1.0)), n_samples=301)
+    assert res.regularity.path_dist_z0 == pytest.approx(2.5e-6, rel=1e-9)
+    assert res.regularity.relative_margin == pytest.approx(1e-6, rel=1e-6)
+
+
+def test_ex3_no_initial_error_has_no_ratio_and_needs_no_gain():
+    arm = anthropomorphic_arm(EX3.a2, EX3.a3)
+    q_A = anthropomorphic_inverse(EX3.A, arm)
+    res = solve_ex3(Ex3Data(theta0=tuple(q_A)), n_samples=101)
+    assert res.initial_error_zero and res.k_min == (None, None, None)
+    assert res.e_ratio_at_deadline is None and res.meets_requirement
+    assert res.joints_at_rest_at_start == (True, True, True)

@@ -1,0 +1,82 @@
+"""The tables of quantities: one place for labels, units, factors and how each answer is read."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from robotics_i.check import solve_all
+from robotics_i.exam import STATED, STATED_CLAIMS
+from robotics_i.quantities import TABLES, answer_ok, to_json, to_markdown, to_text
+
+
+@pytest.fixture(scope="module")
+def results():
+    return solve_all()
+
+
+@pytest.mark.parametrize("exercise", sorted(TABLES))
+def test_every_quantity_renders_as_json_text_and_markdown(results, exercise):
+    table, res = TABLES[exercise], results.of(exercise)
+    d = to_json(table, res)
+    assert set(d) == set(table)
+    json.dumps(d, allow_nan=False)
+    text = to_text(table, res)
+    assert all(q.label in text for q in table.values() if q.rows is None)
+    md = to_markdown(table, res)
+    assert md.count("\n") >= len([q for q in table.values() if q.kind != "records"])
+
+
+def test_json_values_are_si_and_mm_only_where_the_key_says():
+    for table in TABLES.values():
+        for q in table.values():
+            assert (q.json_factor == 1e3) == q.key.endswith("_mm"), q.key
+
+
+def test_every_stated_value_and_claim_names_a_quantity_of_its_table():
+    for item in (*STATED, *STATED_CLAIMS):
+        exercise, name, *comp = item.key.split(".")
+        q = TABLES[exercise][name]
+        if comp:
+            assert comp[0] in q.components, item.key
+        if item in STATED_CLAIMS:
+            assert q.kind in ("flag", "flags"), item.key
+
+
+def test_display_uses_the_table_factor_and_unit(results):
+    q = TABLES["ex2"]["q_E"]
+    assert q.display(results.ex2) == "(60.0000 deg, 0.5000 m)"
+    assert TABLES["ex1"]["max_norm_mm"].display(results.ex1) == "0.5054 mm"
+    assert TABLES["ex3"]["k_min"].display(results.ex3) == "(any > 0, 2.6209, any > 0) 1/s"
+
+
+@pytest.mark.parametrize("exercise", sorted(TABLES))
+def test_answer_boxes_accept_the_exams_rounding_and_reject_a_wrong_value(results, exercise):
+    res = results.of(exercise)
+    for q in TABLES[exercise].answers():
+        if q.kind not in ("number", "vector"):
+            continue
+        val = q.shown(res)
+        for i, x in enumerate([val] if q.kind == "number" else val):
+            if x is None:
+                continue
+            assert answer_ok(q, res, round(x, q.decimals), i)
+            assert answer_ok(q, res, float(f"{x:.3g}"), i)  # three significant figures
+            assert not answer_ok(q, res, x * 1.01 + 10.0**-q.decimals, i)
+            assert not answer_ok(q, res, -x if x else 1.0, i)
+
+
+def test_small_values_are_shown_with_their_digits():
+    from robotics_i.quantities import _num
+
+    assert _num(1.23456e-10, 4) == "1.2346e-10" and _num(0.5054, 4) == "0.5054" and _num(0.0, 4) == "0.0000"
+    assert _num(3e-17, 4, scale=0.366) == "0.0000"  # a rounding-level entry beside a real one
+    assert math.isclose(float(_num(2.5e14, 4)), 2.5e14)
+
+
+def test_a_non_finite_result_is_refused_not_printed(results):
+    from robotics_i.quantities import _jsonable
+
+    with pytest.raises(ValueError, match="not a finite number"):
+        _jsonable(np.array([1.0, np.inf]))
