@@ -28,6 +28,7 @@ browser-deps:
 lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
+	$(BIN)/mypy
 
 ## Every test: lint, unit and property tests, doctests, nbval on the chapters, cross-checks,
 ## (ROBOTICS_I_STRICT=1: a missing browser, book or cross-check library fails instead of skipping)

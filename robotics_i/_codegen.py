@@ -28,7 +28,10 @@ exactly what the current expressions give.
 
 # ruff: noqa
 # fmt: off
+# mypy: ignore-errors
 import math
+from typing import Any
+
 import numpy
 '''
 
@@ -44,9 +47,10 @@ def generate() -> str:
         parts.append("\n" + src)
         shapes[name], kinds[name] = shape, FORMULAS[name][1]
     names = sorted(FORMULAS)
-    parts.append("\nFUNCTIONS = {\n" + "".join(f"    {n!r}: {python_name(n)},\n" for n in names) + "}\n")
-    parts.append("SHAPES = {\n" + "".join(f"    {n!r}: {shapes[n]!r},\n" for n in names) + "}\n")
-    parts.append("KINDS = {\n" + "".join(f"    {n!r}: {kinds[n]!r},\n" for n in names) + "}\n")
+    parts.append("\nFUNCTIONS: dict[str, Any] = {\n" + "".join(f"    {n!r}: {python_name(n)},\n" for n in names))
+    parts.append("}\n")
+    parts.append("SHAPES: dict[str, Any] = {\n" + "".join(f"    {n!r}: {shapes[n]!r},\n" for n in names) + "}\n")
+    parts.append("KINDS: dict[str, Any] = {\n" + "".join(f"    {n!r}: {kinds[n]!r},\n" for n in names) + "}\n")
     return "".join(parts)
 
 

@@ -6,7 +6,10 @@ exactly what the current expressions give.
 
 # ruff: noqa
 # fmt: off
+# mypy: ignore-errors
 import math
+from typing import Any
+
 import numpy
 
 def f_anthropomorphic_3r__J(q1, q2, q3, a2, a3, d1):
@@ -192,7 +195,7 @@ def f_trapezoid__timing(L, v_max, a_max):
     x4 = x2/x3
     return [L/v_max + x1, x1, 2*x4, x4, x2*x3, v_max**2*x0]
 
-FUNCTIONS = {
+FUNCTIONS: dict[str, Any] = {
     'anthropomorphic_3r.J': f_anthropomorphic_3r__J,
     'anthropomorphic_3r.det_J': f_anthropomorphic_3r__det_J,
     'anthropomorphic_3r.dp': f_anthropomorphic_3r__dp,
@@ -222,7 +225,7 @@ FUNCTIONS = {
     'trapezoid.profile': f_trapezoid__profile,
     'trapezoid.timing': f_trapezoid__timing,
 }
-SHAPES = {
+SHAPES: dict[str, Any] = {
     'anthropomorphic_3r.J': (3, 3),
     'anthropomorphic_3r.det_J': (),
     'anthropomorphic_3r.dp': (3, 1),
@@ -252,7 +255,7 @@ SHAPES = {
     'trapezoid.profile': (3,),
     'trapezoid.timing': (6,),
 }
-KINDS = {
+KINDS: dict[str, Any] = {
     'anthropomorphic_3r.J': 'batch',
     'anthropomorphic_3r.det_J': 'batch',
     'anthropomorphic_3r.dp': 'batch',

@@ -246,14 +246,15 @@ def _data_text(data: Ex1Data | Ex2Data | Ex3Data) -> str:
 
 def _data(args: argparse.Namespace) -> Ex1Data | Ex2Data | Ex3Data:
     if args.exercise == "ex1":
-        return Ex1Data(args.l1, args.l2, tuple(args.pulses), tuple(_deg_to_rad(x) for x in args.theta_deg),
-                       args.quadrature)  # fmt: skip
+        t1, t2 = (_deg_to_rad(x) for x in args.theta_deg)
+        return Ex1Data(args.l1, args.l2, tuple(args.pulses), (t1, t2), args.quadrature)
     if args.exercise == "ex2":
         lo, hi = args.q1_range_deg
         if not lo < hi or hi - lo > 360:
             _fail("--q1-range-deg", f"needs LO < HI and HI - LO <= 360, got {lo:g} {hi:g}")
         return Ex2Data(_range_to_rad(lo, hi), tuple(args.q2_range), (args.v1_deg_s * DEG, args.v2))
-    theta0 = tuple(_deg_to_rad(x) for x in args.theta0_deg)
+    a, b, c = (_deg_to_rad(x) for x in args.theta0_deg)
+    theta0 = (a, b, c)
     return Ex3Data(args.a2, args.a3, tuple(args.A), tuple(args.B), args.v_max, args.a_max, theta0, args.fraction,
                    args.deadline_fraction_of_T)  # fmt: skip
 

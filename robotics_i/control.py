@@ -141,7 +141,7 @@ def minimal_gains(e0: ArrayLike, fraction: float, deadline: float, scale: float)
     return tuple(None if abs(ei) <= tol else k for ei in e)
 
 
-def error_system(K: ArrayLike, Tc: float | None = None):  # type: ignore[no-untyped-def]
+def error_system(K: ArrayLike, Tc: float | None = None) -> Any:
     """The error dynamics as a python-control state-space model (state = output = ``e``).
 
     Continuous time ``e_dot = -K e`` when ``Tc`` is None; otherwise the sampled implementation
@@ -316,6 +316,7 @@ def simulate(
     t_end: float | None = None,
     n_samples: int = 1001,
     extra_times: ArrayLike = (),
+    t_eval: ArrayLike | None = None,
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> ClosedLoopRun:
@@ -340,6 +341,8 @@ def simulate(
         Number of equally spaced output samples.
     extra_times : array_like
         Further instants in ``[0, t_end]`` to sample as well (e.g. a deadline).
+    t_eval : array_like, optional
+        The sample times instead (increasing, in ``[0, t_end]``).
     rtol, atol : float
         Integrator tolerances (``atol`` in rad).
 
@@ -367,6 +370,11 @@ def simulate(
     extra = np.atleast_1d(v.samples(extra_times, "extra_times"))
     if extra.ndim != 1 or np.any((extra < 0) | (extra > T)):
         raise v.InvalidParameterError("extra_times", f"must be instants in [0, {T:.6g}] s")
+    if t_eval is not None:
+        extra = np.atleast_1d(v.samples(t_eval, "t_eval"))
+        if extra.ndim != 1 or np.any(np.diff(extra) <= 0) or extra[0] < 0 or extra[-1] > T:
+            raise v.InvalidParameterError("t_eval", f"must be increasing instants in [0, {T:.6g}] s")
+        n = 2
     tau_end = T / T_nom
     tau_eval = np.unique(np.minimum(np.union1d(np.linspace(0.0, tau_end, max(n, 2)), extra / T_nom), tau_end))
 
@@ -377,7 +385,7 @@ def simulate(
 
     def jac(tau: float, q: NDArray[np.float64]) -> NDArray[np.float64]:
         J = pJ(q)[1]
-        return -T_nom * np.linalg.solve(J, Km @ J)
+        return np.asarray(-T_nom * np.linalg.solve(J, Km @ J), dtype=np.float64)
 
     sol = integrate.solve_ivp(rhs, (0.0, tau_end), q_init, method="LSODA", t_eval=tau_eval, rtol=rtol, atol=atol,
                               jac=jac)  # fmt: skip
@@ -428,12 +436,12 @@ def simulate_discrete(
     dt = v.positive(Tc, "Tc")
     T = traj.profile.T if t_end is None else v.positive(t_end, "t_end")
     N = round(T / dt)
-    if not 1 <= N <= 10_000_000:
-        raise v.InvalidParameterError("Tc", f"must give between 1 and 1e7 samples over {T:.6g} s, got {T / dt:.3g}")
-    t = np.arange(N + 1) * dt
+    if not 1 <= N <= 200_000:
+        raise v.InvalidParameterError("Tc", f"must give between 1 and 2e5 samples over {T:.6g} s, got {T / dt:.3g}")
+    t = np.arange(N + 1, dtype=np.float64) * dt
     law = kinematic_control_law(arm, traj, Km)
-    qs = np.empty((N + 1, arm.model.n))
-    qdots = np.empty((N + 1, arm.model.n))
+    qs: NDArray[np.float64] = np.empty((N + 1, arm.model.n))
+    qdots: NDArray[np.float64] = np.empty((N + 1, arm.model.n))
     qs[0] = q
     for k in range(N + 1):
         qdots[k] = law(t[k], qs[k])

@@ -27,7 +27,15 @@ from .control import (
     simulate_discrete,
 )
 from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
-from .kinematics import Arm, SingularConfigurationError, anthropomorphic_arm, is_singular, planar_2r_arm, planar_rp_arm
+from .kinematics import (
+    Arm,
+    SingularConfigurationError,
+    anthropomorphic_arm,
+    anthropomorphic_inverse,
+    is_singular,
+    planar_2r_arm,
+    planar_rp_arm,
+)
 from .timing import JointPath, MinTimeResult, RPClosedForm, rp_line_min_time, rp_saturated_closed_form
 from .tolerances import MAX_STIFFNESS, MOTION_REL, REST_REL, SHARE_TOL, SINGULAR_REL, ZERO_ERROR_REL
 from .uncertainty import Corner, UncertaintyResult, encoder_resolution, worst_case_error
@@ -38,6 +46,7 @@ __all__ = [
     "Ex2Result",
     "Ex3Result",
     "Regularity",
+    "exact_run",
     "path_reach",
     "solve_ex1",
     "solve_ex2",
@@ -462,13 +471,49 @@ def _regularity(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], e0:
     return Regularity(path_z0, reach, path_s3, z0, (r_lo, r_hi), s3, margin)
 
 
+def exact_run(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], q0: NDArray[np.float64],
+              t: NDArray[np.float64]) -> ClosedLoopRun:  # fmt: skip
+    """The continuous closed loop of the anthropomorphic arm at times ``t``, exactly.
+
+    The law makes ``e(t) = exp(-K t) e(0)`` exactly, so the end effector is at ``p(t) = p_d(t) - e(t)``;
+    the joints follow from the closed-form inverse kinematics on the branch (shoulder in front or behind,
+    elbow down or up) of ``q0``, which a regular motion never leaves, and the commands from
+    ``qdot = J(q)^-1 (p_d_dot + K e)``.  No integration error; the same as
+    :func:`~robotics_i.control.simulate` to its tolerance (a test compares them).  Valid for a motion that
+    :func:`_regularity` has found regular.
+
+    Examples
+    --------
+    >>> from robotics_i.control import linear_trajectory
+    >>> arm = anthropomorphic_arm(1.5, 1.0)
+    >>> traj = linear_trajectory([0, -2, 0.5], [1, 0, 0.5], 0.5, 5.0)
+    >>> run = exact_run(arm, traj, np.full(3, 2.0), np.array([-np.pi / 2, 0, np.pi / 6]), np.array([0.0, 1.0]))
+    >>> (run.q[0].round(12) + 0.0).tolist() == [round(-np.pi / 2, 12), 0.0, round(np.pi / 6, 12)]
+    True
+    """
+    e0 = traj.p_d(0.0) - arm.p(q0)
+    e = closed_loop_error(np.diag(K), e0, t)
+    p_d = traj.p_d(t)
+    p = p_d - e
+    a2, a3, _ = arm.values
+    rho = a2 * np.cos(q0[1]) + a3 * np.cos(q0[1] + q0[2])  # signed distance from the axis: the shoulder branch
+    q = anthropomorphic_inverse(p, arm, shoulder="front" if rho > 0 else "back",
+                                elbow="down" if np.sin(q0[2]) >= 0 else "up")  # fmt: skip
+    q = np.unwrap(q, axis=0)
+    q += np.round((q0 - q[0]) / (2 * np.pi)) * 2 * np.pi  # the turns of q0
+    J = arm.J(q)
+    qdot = np.linalg.solve(J, (traj.pd_dot(t) + K * e)[..., None])[..., 0]
+    return ClosedLoopRun(t, q, qdot, p, p_d, e, arm.det_J(q), np.hypot(p[:, 0], p[:, 1]),
+                         np.linalg.norm(p - arm.shoulder(), axis=1))  # fmt: skip
+
+
 def _max_ratio_after(run: ClosedLoopRun, deadline: float, n0: float) -> float:
     n = np.linalg.norm(run.e, axis=1)
     return float(n[run.t >= deadline * (1 - 1e-12)].max() / n0)
 
 
 def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, Tc: float | None = None,
-              n_samples: int = 1001) -> Ex3Result:  # fmt: skip
+              n_samples: int = 1001, simulated: bool = False) -> Ex3Result:  # fmt: skip
     """Kinematic control of the 3R arm along a trapezoidal straight path.
 
     Parameters
@@ -479,7 +524,11 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     Tc : float, optional
         Also simulate the sampled implementation with this period (s).
     n_samples : int
-        Samples of the simulated motion (>= 3).
+        Equally spaced samples of the motion (>= 3; the deadline and instants resolving the decay of
+        the initial error are added).
+    simulated : bool
+        Integrate the closed loop numerically (:func:`~robotics_i.control.simulate`) instead of
+        evaluating its exact solution (:func:`exact_run`); the answers agree to the integrator's tolerance.
 
     Raises
     ------
@@ -517,7 +566,10 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
         )
     reg = _regularity(arm, traj, np.diag(K), e0, q0)
     n = max(v.positive_int(n_samples, "n_samples"), 3)
-    run = simulate(arm, traj, K, q0, n_samples=n, extra_times=[td])  # sampled exactly at the deadline too
+    T = traj.profile.T
+    fast = np.geomspace(1e-4, 20.0, 60) / K.min()  # resolves the decay of the initial error, however fast
+    t = np.unique(np.concatenate([np.linspace(0.0, T, n), [td], fast[fast < T]]))
+    run = simulate(arm, traj, K, q0, t_eval=t) if simulated else exact_run(arm, traj, K, q0, t)
     # |sin q3| from the joint angles keeps the digits that |p - shoulder| loses next to a stretched elbow
     s3 = float(np.abs(np.sin(run.q[:, 2])).min())
     reg = replace(reg, motion_sin_q3=s3, relative_margin=min(reg.path_dist_z0 / size, reg.path_sin_q3,
@@ -542,17 +594,18 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     share = np.linalg.norm(J0, axis=0) * np.abs(qdot0)
     cart = float(np.linalg.norm(J0 @ qdot0))
     rest0 = tuple(bool(x <= REST_REL * cart) for x in share)
-    extra: dict[str, object] = {}
+    run_d: ClosedLoopRun | None = None
+    ratio_d: float | None = None
+    stable_d: bool | None = None
     if Tc is not None:
         tc = v.positive(Tc, "Tc")
         try:
-            run_d: ClosedLoopRun | None = simulate_discrete(arm, traj, K, q0, Tc=tc)
+            run_d = simulate_discrete(arm, traj, K, q0, Tc=tc)
         except SingularConfigurationError:  # an unstable sampled loop can drive the arm into a singularity
             run_d = None
         ratio_d = (math.inf if run_d is None else _max_ratio_after(run_d, td, n0)) if not zero else None
-        extra = {"run_sampled": run_d, "sampled_ratio_after_deadline": ratio_d,
-                 "sampled_stable": bool(np.all(K < 2.0 / tc))}  # fmt: skip
+        stable_d = bool(np.all(K < 2.0 / tc))
     return Ex3Result(
         data, arm, traj, q0, p0, e0, td, k_min, K, run, zero, ratio, ratio_after, bool(meets), stays_zero,
-        keeps_sign, reg, float(np.abs(run.det_J).min()), moves, rest0, **extra,  # type: ignore[arg-type]
+        keeps_sign, reg, float(np.abs(run.det_J).min()), moves, rest0, run_d, ratio_d, stable_d,
     )  # fmt: skip

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import html
 import math
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -77,9 +78,8 @@ class _Explorer:
                 clear_output(wait=True)
                 display(self.figure)
 
-    @staticmethod
-    def compute(**values: Any) -> Any:  # pragma: no cover - abstract
-        raise NotImplementedError
+    #: A pure function of the control values (a static method of each explorer) that solves the exercise.
+    compute: Callable[..., Any]
 
     def draw(self, result: Any) -> None:  # pragma: no cover - abstract
         raise NotImplementedError

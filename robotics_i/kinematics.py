@@ -345,9 +345,13 @@ def _register(key: str, factory: Callable[[], KinematicModel], *, point: bool = 
 
     With ``point``, also ``key.pJ``: ``f`` and ``J`` together on floats (the ``math`` module).
     """
+
+    def builder(what: What) -> Callable[[], tuple[Any, tuple[Any, ...]]]:
+        return lambda: factory().expression(what)
+
     whats: tuple[What, ...] = ("p", "J", "det_J", "origins", "dp")
     for what in whats:
-        formula(f"{key}.{what}")(lambda what=what: factory().expression(what))
+        formula(f"{key}.{what}")(builder(what))
     if point:
 
         def pj() -> tuple[list[Any], tuple[Any, ...]]:
@@ -489,7 +493,7 @@ def solve_regular(
     """``J^-1 b`` for a square ``J`` evaluated at ``q``; :class:`SingularConfigurationError` if :func:`is_singular`."""
     if is_singular(J, tol):
         raise SingularConfigurationError(np.asarray(q, dtype=float), float(np.linalg.det(J)))
-    return np.linalg.solve(J, b)
+    return np.asarray(np.linalg.solve(J, b), dtype=np.float64)
 
 
 # --------------------------------------------------------------------------- the models

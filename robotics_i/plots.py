@@ -12,17 +12,19 @@ import functools
 import inspect
 import typing
 from collections.abc import Callable
-from typing import ParamSpec
+from typing import Any, ParamSpec
 
 import numpy as np
 from matplotlib import pyplot as plt
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.patches import Polygon
+from matplotlib.typing import RcKeyType
 
 from . import _validate as v
 from .control import ClosedLoopRun
 from .exercises import Ex1Result, Ex2Result, Ex3Result
+from .timing import TimedJointMotion
 from .uncertainty import image_polygon, worst_case_error
 
 P = ParamSpec("P")
@@ -46,7 +48,9 @@ __all__ = [
 _BLUE, _RED, _GREEN, _GREY, _ORANGE = "#1f77b4", "#d62728", "#2ca02c", "#7f7f7f", "#ff7f0e"
 
 # read at the width of a book page: larger type than matplotlib's default
-STYLE = {"font.size": 11, "axes.titlesize": 12, "legend.fontsize": 9, "figure.dpi": 110, "savefig.dpi": 110}
+STYLE: dict[RcKeyType, Any] = {
+    "font.size": 11, "axes.titlesize": 12, "legend.fontsize": 9, "figure.dpi": 110, "savefig.dpi": 110,
+}  # fmt: skip
 
 
 def _styled(fn: Callable[P, Figure]) -> Callable[P, Figure]:
@@ -65,7 +69,7 @@ def _styled(fn: Callable[P, Figure]) -> Callable[P, Figure]:
     return wrapper
 
 
-def _fig(w: float = 7.5, h: float = 4.0, fig: Figure | None = None, **kw) -> tuple[Figure, object]:  # type: ignore[no-untyped-def]
+def _fig(w: float = 7.5, h: float = 4.0, fig: Figure | None = None, **kw: Any) -> tuple[Figure, Any]:
     """A new figure, or ``fig`` cleared and re-divided (the explorers redraw into one figure)."""
     if fig is None:
         fig, ax = plt.subplots(figsize=(w, h), layout="constrained", **kw)
@@ -77,8 +81,8 @@ def _fig(w: float = 7.5, h: float = 4.0, fig: Figure | None = None, **kw) -> tup
 def _axes(ax: Axes | None, w: float, h: float) -> tuple[Figure, Axes]:
     """Draw into ``ax`` if given (part of a larger figure), else into a new figure."""
     if ax is None:
-        return _fig(w, h)  # type: ignore[return-value]
-    return ax.figure, ax  # type: ignore[return-value]
+        return _fig(w, h)
+    return ax.get_figure(), ax  # type: ignore[return-value]  # an Axes of a Figure, never of a SubFigure here
 
 
 # ------------------------------------------------------------------------ exercise 1
@@ -97,9 +101,11 @@ def uncertainty_figure(res: Ex1Result, *, fig: Figure | None = None) -> Figure:
         worst = c is u.worst or np.allclose(c.dp, -u.worst.dp)
         col = _RED if worst else _GREY
         sg = "".join("+" if s > 0 else "-" for s in c.signs)
-        a1.annotate("", xy=c.dq * 1e3, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col})
+        tip = (c.dq[0] * 1e3, c.dq[1] * 1e3)
+        a1.annotate("", xy=tip, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col})
         a1.text(*(c.dq * 1e3 * 1.1), sg, ha="center", va="center", color=col)
-        a2.annotate("", xy=c.dp * 1e3, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col, "lw": 1.5})
+        tip = (c.dp[0] * 1e3, c.dp[1] * 1e3)
+        a2.annotate("", xy=tip, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col, "lw": 1.5})
         a2.plot(*(c.dp_nonlinear * 1e3), "o", mfc="none", color=col, ms=7)
         if c.signs[0] > 0:  # opposite corners have opposite images: label one of each pair
             a2.annotate(f"{sg}: {c.norm * 1e3:.4f} mm", c.dp * 1e3, xytext=(10, 0), textcoords="offset points",
@@ -154,12 +160,12 @@ def workspace_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
     ax.plot(*np.c_[seg.A, seg.B], color=_RED, lw=2.2, label=f"A-B, L = {seg.length:.4f} m")
     for name, P, off in (("A", seg.A, (6, -12)), ("B", seg.B, (-14, 6))):
         ax.plot(*P, "o", color=_RED)
-        ax.annotate(name, P, xytext=off, textcoords="offset points", fontsize=12, color=_RED)
+        ax.annotate(name, (P[0], P[1]), xytext=off, textcoords="offset points", fontsize=12, color=_RED)
     if seg.touch is not None:
         E = seg.touch
         ax.plot([0, E[0]], [0, E[1]], ":", color=_GREY)
         ax.plot(*E, "s", color=_GREEN)
-        ax.annotate("E", E, xytext=(6, 4), textcoords="offset points", fontsize=12, color=_GREEN)
+        ax.annotate("E", (E[0], E[1]), xytext=(6, 4), textcoords="offset points", fontsize=12, color=_GREEN)
     ax.plot(0, 0, "k+", ms=10)
     ax.set(xlabel="x [m]", ylabel="y [m]", title=f"longest straight path ({seg.family})")
     ax.set_aspect("equal")
@@ -168,7 +174,7 @@ def workspace_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
     return fig
 
 
-def _samples(res: Ex2Result, n: int = 1201):  # type: ignore[no-untyped-def]
+def _samples(res: Ex2Result, n: int = 1201) -> TimedJointMotion:
     return res.timing.sample(np.linspace(0.0, res.timing.T, n))
 
 

@@ -429,14 +429,21 @@ def _pieces(path: JointPath, V: NDArray[np.float64], grid: NDArray[np.float64]) 
         return np.abs(path.dq_of(x)) / V
 
     n = V.size
+
+    def rate(i: int) -> Callable[[float], float]:
+        return lambda x: float(path.dq_of(x)[i])
+
+    def gap(i: int, j: int) -> Callable[[float], float]:
+        return lambda x: float(np.subtract(*ratios(x)[[i, j]]))
+
     found = [float(grid[0]), float(grid[-1])]
     dq = path.dq_of(grid)
     for i in range(n):
-        found += _roots(lambda x, i=i: float(path.dq_of(x)[i]), grid, dq[:, i])
+        found += _roots(rate(i), grid, dq[:, i])
     r = ratios(grid)
     for i in range(n):
         for j in range(i + 1, n):
-            found += _roots(lambda x, i=i, j=j: float(np.subtract(*ratios(x)[[i, j]])), grid, r[:, i] - r[:, j])
+            found += _roots(gap(i, j), grid, r[:, i] - r[:, j])
     b = np.unique(np.clip(found, grid[0], grid[-1]))
     b = b[np.concatenate([[True], np.diff(b) > 1e-13 * (grid[-1] - grid[0])])]
     b[-1] = grid[-1]
@@ -533,7 +540,11 @@ def _stationary(path: JointPath, grid: NDArray[np.float64]) -> tuple[tuple[int, 
     dq = path.dq_of(grid)
     out = []
     for i in range(path.n):
-        for x in _roots(lambda x, i=i: float(path.dq_of(x)[i]), grid, dq[:, i]):
+
+        def rate(x: float, i: int = i) -> float:
+            return float(path.dq_of(x)[i])
+
+        for x in _roots(rate, grid, dq[:, i]):
             if path.lo < x < path.hi:
                 out.append((i, x))
     return tuple(out)

@@ -86,7 +86,7 @@ def _ex3(rng: np.random.Generator) -> Ex3Data:
     v_max = round(float(rng.uniform(0.2, 1.0)), 1)
     a_max = round(float(rng.uniform(0.5, 5.0)), 1)
     arm = anthropomorphic_arm(a2, a3)
-    q_A = anthropomorphic_inverse(A, arm, elbow=str(rng.choice(["down", "up"])))  # type: ignore[arg-type]
+    q_A = anthropomorphic_inverse(A, arm, elbow="down" if rng.integers(2) == 0 else "up")
     mask = rng.choice([0.0, 1.0], size=3)
     mask[rng.integers(3)] = 1.0  # start off the path: at least one joint away from the inverse kinematics of A
     theta0 = q_A + mask * rng.choice([-1.0, 1.0], size=3) * rng.uniform(0.05, 0.2, size=3)

@@ -223,8 +223,12 @@ def test_ex3_a_slow_motion_answers_as_the_exams():
 
 
 def test_ex3_a_start_next_to_the_stretched_arm_is_regular_and_answered():
-    res = solve_ex3(Ex3Data(theta0=(-math.pi / 2, 0.0, 1e-7)), n_samples=301)
-    assert res.regularity.motion_sin_q3 == pytest.approx(1e-7, rel=1e-3)
+    data = Ex3Data(theta0=(-math.pi / 2, 0.0, 1e-7))
+    res = solve_ex3(data, n_samples=301)
+    # the exact solution goes through Cartesian positions, where the elbow angle next to stretched keeps only a
+    # few digits (|p| = a2 + a3 - 3e-15 m); the integrated loop, in joint space, keeps them all
+    assert res.regularity.motion_sin_q3 == pytest.approx(1e-7, rel=0.1)
+    assert solve_ex3(data, n_samples=301, simulated=True).regularity.motion_sin_q3 == pytest.approx(1e-7, rel=1e-6)
     assert res.joints_at_rest_at_start == (True, False, False) and all(res.joints_move)
 
 
@@ -254,3 +258,18 @@ def test_ex3_no_initial_error_has_no_ratio_and_needs_no_gain():
     assert res.initial_error_zero and res.k_min == (None, None, None)
     assert res.e_ratio_at_deadline is None and res.meets_requirement
     assert res.joints_at_rest_at_start == (True, True, True)
+
+
+@settings(max_examples=15)
+@given(data=ex3_data())
+def test_ex3_exact_closed_loop_is_what_the_integrator_finds(data):
+    a = outcome(data)
+    if isinstance(a, str):
+        return
+    with budget():
+        b = solve_ex3(data, n_samples=301, simulated=True)
+    assert np.allclose(b.run.q, a.run.q, atol=1e-7), np.abs(b.run.q - a.run.q).max()
+    assert np.allclose(b.run.e, a.run.e, atol=1e-8 * (data.a2 + data.a3))
+    assert b.joints_move == a.joints_move and b.joints_at_rest_at_start == a.joints_at_rest_at_start
+    if a.e_ratio_at_deadline is not None:
+        assert b.e_ratio_at_deadline == pytest.approx(a.e_ratio_at_deadline, rel=1e-6)
