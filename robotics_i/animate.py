@@ -60,7 +60,7 @@ def rp_animation(res: Ex2Result, frames: int = 48, dpi: int = 60) -> FuncAnimati
         ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), xlabel="x [m]", ylabel="y [m]", title="minimum-time motion")
         ax.set_aspect("equal")
 
-        def draw(k: int):  # noqa: ANN202 - matplotlib calls it with a frame number
+        def draw(k: int):  # matplotlib calls it with a frame number
             d = np.array([np.cos(m.q[k, 0]), np.sin(m.q[k, 0])])
             guide.set_data(*np.c_[[0, 0], ws.r_min * d])
             slider.set_data(*np.c_[0.2 * ws.r_min * d, p[k]])
@@ -97,7 +97,7 @@ def arm3d_animation(res: Ex3Result, frames: int = 48, dpi: int = 60) -> FuncAnim
         ax.locator_params(nbins=4)
         ax.view_init(elev=22, azim=-60)
 
-        def draw(k: int):  # noqa: ANN202 - matplotlib calls it with a frame number
+        def draw(k: int):  # matplotlib calls it with a frame number
             i = idx[k]
             arm.set_data_3d(*pts[k].T)
             trace.set_data_3d(*run.p[: i + 1].T)
