@@ -484,14 +484,14 @@ def min_over_time(f: Callable[[NDArray[np.float64]], NDArray[np.float64]], T: fl
     >>> round(min_over_time(lambda t: (t - 0.123456) ** 2, 1.0, lambda t: 2.0 + 0 * t, floor=1e-3), 12)
     0.0
     """
-    from scipy import optimize
-
     ex = np.atleast_1d(np.asarray(extra, dtype=float))
     t = np.unique(np.concatenate([np.linspace(0.0, T, n_grid), ex[(ex > 0) & (ex < T)]]))
     y = f(t)
     best = float(y.min())
     low = np.minimum(y[:-1], y[1:]) - 0.5 * lipschitz(t[:-1]) * np.diff(t)
     for k in np.flatnonzero(low < floor):
+        from scipy import optimize  # only when a step needs searching
+
         r = optimize.minimize_scalar(lambda x: float(f(np.array([x]))[0]), bounds=(t[k], t[k + 1]), method="bounded",
                                      options={"xatol": 1e-14 * max(T, 1e-300)})  # fmt: skip
         best = min(best, float(r.fun))

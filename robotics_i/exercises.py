@@ -502,7 +502,7 @@ def exact_run(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], q0: N
     q = np.unwrap(q, axis=0)
     q += np.round((q0 - q[0]) / (2 * np.pi)) * 2 * np.pi  # the turns of q0
     J = arm.J(q)
-    qdot = np.linalg.solve(J, (traj.pd_dot(t) + K * e)[..., None])[..., 0]
+    qdot = np.asarray(np.linalg.solve(J, (traj.pd_dot(t) + K * e)[..., None])[..., 0], dtype=np.float64)
     return ClosedLoopRun(t, q, qdot, p, p_d, e, arm.det_J(q), np.hypot(p[:, 0], p[:, 1]),
                          np.linalg.norm(p - arm.shoulder(), axis=1))  # fmt: skip
 
