@@ -78,8 +78,8 @@ def f_anthropomorphic_3r__pJ(q1, q2, q3, a2, a3, d1):
     x8 = a2*math.sin(q2) + x7
     return [x4, x6, d1 + x8, -x6, -x0*x8, -x0*x7, x4, -x5*x8, -x5*x7, 0, x3, x2]
 
-def f_error_dynamics__k_min(f, t_d):
-    return [-numpy.log(f)/t_d]
+def f_error_dynamics__k_min(epsilon, t_d):
+    return [-numpy.log(epsilon)/t_d]
 
 def f_planar_2r__J(q1, q2, l1, l2):
     x0 = q1 + q2

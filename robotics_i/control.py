@@ -63,22 +63,23 @@ def error_dynamics_expressions() -> dict[str, Any]:
     Returns
     -------
     dict
-        ``t, k, e0, f, t_d, T_c`` (symbols), ``ode`` (``e' = -k e``), ``e``
-        (its solution from ``e(0) = e0``), ``k_min`` (the gain for which
-        ``|e(t_d)| = f |e0|``), ``discrete_pole`` (``1 - T_c k``) and
-        ``stable_k`` (the set of gains with a stable discrete pole).
+        ``t, k, e0, f, t_d, T_c`` (symbols; ``f`` is the required fraction, written
+        ``epsilon``), ``ode`` (``e' = -k e``), ``e`` (its solution from
+        ``e(0) = e0``), ``k_min`` (the gain for which ``|e(t_d)| = epsilon |e0|``),
+        ``discrete_pole`` (``1 - T_c k``) and ``stable_k`` (the set of gains with a
+        stable discrete pole).
 
     Examples
     --------
     >>> ed = error_dynamics_expressions()
     >>> ed["e"], ed["k_min"]
-    (e_0*exp(-k*t), -log(f)/t_d)
+    (e_0*exp(-k*t), -log(epsilon)/t_d)
     """
     import sympy as sp
 
     t = sp.Symbol("t", nonnegative=True)
     k, td, Tc = sp.symbols("k t_d T_c", positive=True)
-    f = sp.Symbol("f", positive=True)
+    f = sp.Symbol("epsilon", positive=True)
     e0 = sp.Symbol("e_0", real=True)
     e = sp.Function("e")
     ode = sp.Eq(e(t).diff(t), -k * e(t))

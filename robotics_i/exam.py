@@ -18,6 +18,7 @@ from dataclasses import dataclass
 __all__ = [
     "EX1",
     "EX2",
+    "EX2_EXACT",
     "EX3",
     "STATED",
     "STATED_CLAIMS",
@@ -107,6 +108,10 @@ class Ex3Data:
 EX1 = Ex1Data()
 EX2 = Ex2Data()
 EX3 = Ex3Data()
+
+#: The exam's data of exercise 2 as exact numbers (sympy syntax, SI units and radians), for formulas shown
+#: exactly: the floats of :data:`EX2` are these, rounded.
+EX2_EXACT: dict[str, tuple[str, str]] = {"q1_range": ("0", "2*pi/3"), "q2_range": ("1/2", "1"), "V": ("2*pi/9", "3/2")}
 
 
 @dataclass(frozen=True)

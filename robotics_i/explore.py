@@ -1,57 +1,78 @@
 """Interactive "what if" explorers for the notebooks (ipywidgets).
 
-Each explorer shows controls for the data of one exercise, solves it again with the package's solvers
-whenever a control changes, and redraws its figure and a one-line summary. Use it in Jupyter::
+Each explorer shows controls for the data of one exercise, solves it again with the package's solver
+(``solve_exN``) whenever a control changes, and redraws its figure and a one-line summary rendered from the
+exercise's table of quantities. Use it in Jupyter::
 
     from robotics_i.explore import Ex2Explorer
     Ex2Explorer()            # the last expression of a cell displays the controls
 
-The computation is :meth:`compute` (a pure function of the control values, also used by the book's
-static tables of precomputed cases); :meth:`update` is the callback the controls call. ipywidgets is
-imported when an explorer is created.
+Speed, where a reader waits: the figure is laid out once and its artists are kept; an update moves their
+data, draws with Agg and sends one PNG to an ``ipywidgets.Image`` (one message, no ``Output`` capture).
+Sliders report a value when released (``continuous_update=False``), so dragging queues no stale redraws.
+:meth:`compute` is a pure function of the control values, also used by the book's static tables.
+ipywidgets is imported when an explorer is created.
 """
 
 from __future__ import annotations
 
 import html
+import io
 import math
 from collections.abc import Callable
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
-from matplotlib import pyplot as plt
+from matplotlib.figure import Figure
 
 from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
 from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
-from .plots import STYLE, error_norm_axes, speed_limits_figure, uncertainty_figure, workspace_figure
+from .plots import STYLE
 from .quantities import TABLES
 
 __all__ = ["Ex1Explorer", "Ex2Explorer", "Ex3Explorer", "summary"]
 
 DEG = math.pi / 180.0
 PULSES = (256, 512, 1024, 2048, 4096, 8192, 16384, 32768, 65536)
+_BLUE, _RED, _GREY, _ORANGE = "#1f77b4", "#d62728", "#7f7f7f", "#ff7f0e"
+
+
+def summary(exercise: str, result: Any, keys: list[str]) -> str:
+    """One line ``label = value`` of the given quantities (HTML), from the exercise's table of quantities."""
+    table = TABLES[exercise]
+    return "; ".join(f"{html.escape(table[k].label)} = <b>{html.escape(table[k].display(result))}</b>" for k in keys)
 
 
 class _Explorer:
-    """Controls + summary + figure; subclasses define the controls, :meth:`compute`, :meth:`draw`, :meth:`describe`."""
+    """Controls + summary + figure; subclasses define the controls, :meth:`compute`, :meth:`setup`, :meth:`draw`."""
 
-    size = (9.0, 4.0)
+    size = (8.0, 3.6)
+    keys: ClassVar[list[str]] = []
+    exercise = ""
 
     def __init__(self) -> None:
         import ipywidgets as w
+        from matplotlib import rc_context
 
         self.controls: dict[str, Any] = self._controls(w)
         self.summary = w.HTML()
-        self.output = w.Output()
-        with plt.ioff(), plt.rc_context(STYLE):
-            self.figure = plt.figure(figsize=self.size, layout="constrained")
+        self.image = w.Image(format="png", layout=w.Layout(max_width="100%"))
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        with rc_context(STYLE):
+            self.figure = Figure(figsize=self.size, dpi=80, layout="constrained")
+            self.canvas = FigureCanvasAgg(self.figure)
+            self.setup(self.figure)
         for c in self.controls.values():
+            if hasattr(c, "continuous_update"):
+                c.continuous_update = False
             c.observe(lambda _change: self.update(), names="value")
         rows = list(self.controls.values())
-        self.widget = w.VBox([w.HBox(rows[: (len(rows) + 1) // 2]), w.HBox(rows[(len(rows) + 1) // 2 :]),
-                              self.summary, self.output])  # fmt: skip
+        half = (len(rows) + 1) // 2
+        self.widget = w.VBox([w.HBox(rows[:half]), w.HBox(rows[half:]), self.summary, self.image])
         self.result: Any = None
         self.update()
+        self.figure.set_layout_engine("none")  # laid out once: later draws only move the data
 
     def _controls(self, w: Any) -> dict[str, Any]:  # pragma: no cover - abstract
         raise NotImplementedError
@@ -62,35 +83,53 @@ class _Explorer:
 
     def update(self) -> None:
         """Solve with the current values, then redraw the figure and the summary."""
-        from IPython import get_ipython
-        from IPython.display import clear_output, display
-
         try:
             self.result = self.compute(**self.values())
         except ValueError as exc:  # a combination of values with no answer: say so, keep the last figure
-            self.summary.value = f"<b>no solution:</b> {exc}"
+            self.summary.value = f"<b>no solution:</b> {html.escape(str(exc))}"
             return
-        with plt.rc_context(STYLE):
-            self.draw(self.result)
-        self.summary.value = self.describe(self.result)
-        if getattr(get_ipython(), "kernel", None) is not None:  # a notebook: show the new figure in place
-            with self.output:
-                clear_output(wait=True)
-                display(self.figure)
+        self.draw(self.result)
+        self.summary.value = summary(self.exercise, self.result, self.keys)
+        self.image.value = self.png()
+
+    def png(self) -> bytes:
+        """The figure drawn once with Agg, as PNG (fast compression: it goes to the screen, not to disk)."""
+        from PIL import Image
+
+        self.canvas.draw()
+        w, h = self.canvas.get_width_height()
+        buf = io.BytesIO()
+        Image.frombuffer("RGBA", (w, h), self.canvas.buffer_rgba(), "raw", "RGBA", 0, 1).save(
+            buf, format="png", compress_level=1
+        )
+        return buf.getvalue()
 
     #: A pure function of the control values (a static method of each explorer) that solves the exercise.
     compute: Callable[..., Any]
 
-    def draw(self, result: Any) -> None:  # pragma: no cover - abstract
+    def setup(self, fig: Figure) -> None:  # pragma: no cover - abstract
         raise NotImplementedError
 
-    def describe(self, result: Any) -> str:  # pragma: no cover - abstract
+    def draw(self, result: Any) -> None:  # pragma: no cover - abstract
         raise NotImplementedError
 
     def _ipython_display_(self) -> None:
         from IPython.display import display
 
         display(self.widget)
+
+
+def _fit(ax: Any, pts: np.ndarray, margin: float = 1.6, square: bool = True) -> None:
+    pts = pts[np.isfinite(pts).all(axis=1)]
+    if square:
+        m = margin * float(np.abs(pts).max())
+        ax.set_xlim(-m, m)
+        ax.set_ylim(-m, m)
+    else:
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        pad = 0.08 * float(max(hi - lo))
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
 
 
 class Ex1Explorer(_Explorer):
@@ -103,6 +142,9 @@ class Ex1Explorer(_Explorer):
     >>> round(ex.result.uncertainty.max_norm * 1e3, 4)
     0.1263
     """
+
+    exercise = "ex1"
+    keys: ClassVar[list[str]] = ["max_norm_mm", "worst_signs", "relative_det_J"]
 
     def _controls(self, w: Any) -> dict[str, Any]:
         t1, t2 = (round(x / DEG, 6) for x in EX1.theta_hat)
@@ -120,15 +162,49 @@ class Ex1Explorer(_Explorer):
         data = Ex1Data(EX1.l1, EX1.l2, (int(N1), int(N2)), (theta1_deg * DEG, theta2_deg * DEG), int(quadrature))
         return solve_ex1(data)
 
-    def draw(self, result: Ex1Result) -> None:
-        uncertainty_figure(result, fig=self.figure)
+    def setup(self, fig: Figure) -> None:
+        from matplotlib.patches import Polygon
 
-    def describe(self, result: Ex1Result) -> str:
-        return summary("ex1", result, ["max_norm_mm", "worst_signs", "relative_det_J"])
+        self.axes = fig.subplots(1, 2)
+        a1, a2 = self.axes
+        self.box = a1.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#dbe9f6", ec=_BLUE))
+        self.img = a2.add_patch(Polygon(np.zeros((4, 2)), closed=True, fc="#dbe9f6", ec=_BLUE))
+        self.arrows1 = [a1.plot([], [], color=_GREY, lw=1.5)[0] for _ in range(4)]
+        self.arrows2 = [a2.plot([], [], color=_GREY, lw=1.5)[0] for _ in range(4)]
+        self.exact = a2.plot([], [], "o", mfc="none", color=_GREY, ms=7)[0]
+        self.label = a2.text(0.02, 0.97, "", transform=a2.transAxes, va="top", fontsize=11)
+        a1.set(xlabel=r"$\Delta\theta_1$ [mrad]", ylabel=r"$\Delta\theta_2$ [mrad]", title="joint box")
+        a2.set(xlabel=r"$\Delta p_x$ [mm]", ylabel=r"$\Delta p_y$ [mm]", title="Cartesian uncertainty")
+        for a in self.axes:
+            a.set_aspect("equal", adjustable="box")
+            a.locator_params(nbins=4)
+            a.axhline(0, color="k", lw=0.5)
+            a.axvline(0, color="k", lw=0.5)
+
+    def draw(self, result: Ex1Result) -> None:
+        from .uncertainty import image_polygon
+
+        u = result.uncertainty
+        box = image_polygon(np.eye(2), u.resolution) * 1e3
+        img = image_polygon(u.J, u.resolution) * 1e3
+        self.box.set_xy(box)
+        self.img.set_xy(img)
+        worst = {tuple(u.worst.signs), tuple(-s for s in u.worst.signs)}
+        for c, l1, l2 in zip(u.corners, self.arrows1, self.arrows2, strict=True):
+            col = _RED if c.signs in worst else _GREY
+            l1.set_data([0, c.dq[0] * 1e3], [0, c.dq[1] * 1e3])
+            l2.set_data([0, c.dp[0] * 1e3], [0, c.dp[1] * 1e3])
+            l1.set_color(col)
+            l2.set_color(col)
+        nl = np.array([c.dp_nonlinear for c in u.corners]) * 1e3
+        self.exact.set_data(nl[:, 0], nl[:, 1])
+        self.label.set_text(f"max |Δp| = {u.max_norm * 1e3:.4f} mm")
+        _fit(self.axes[0], box, 1.3)
+        _fit(self.axes[1], img, 1.3)
 
 
 class Ex2Explorer(_Explorer):
-    """Exercise 2: joint ranges and velocity limits -> longest segment, minimum time, saturated joint.
+    """Exercise 2: joint ranges and velocity limits -> longest segment, minimum time, limiting joint.
 
     Examples
     --------
@@ -138,7 +214,9 @@ class Ex2Explorer(_Explorer):
     (3.4217, (0, 1))
     """
 
-    size = (10.0, 4.2)
+    exercise = "ex2"
+    keys: ClassVar[list[str]] = ["L", "T", "limiting_joint", "saturated_fraction"]
+    size = (8.6, 3.6)
 
     def _controls(self, w: Any) -> dict[str, Any]:
         lo, hi = (round(x / DEG) for x in EX2.q1_range)
@@ -157,14 +235,41 @@ class Ex2Explorer(_Explorer):
         data = Ex2Data((lo * DEG, hi * DEG), (float(q2_range[0]), float(q2_range[1])), (V1_deg_s * DEG, float(V2)))
         return solve_ex2(data, closed_form=False)
 
-    def draw(self, result: Ex2Result) -> None:
-        self.figure.clear()
-        a1, a2 = self.figure.subplots(1, 2, width_ratios=(1, 1.4))
-        workspace_figure(result, ax=a1)
-        speed_limits_figure(result, ax=a2)
+    def setup(self, fig: Figure) -> None:
+        from matplotlib.patches import Polygon
 
-    def describe(self, result: Ex2Result) -> str:
-        return summary("ex2", result, ["L", "T", "limiting_joint", "saturated_fraction"])
+        self.axes = fig.subplots(1, 2, width_ratios=(1, 1.3))
+        a1, a2 = self.axes
+        self.ws = a1.add_patch(Polygon(np.zeros((3, 2)), closed=True, fc="#e8f0f8", ec=_BLUE))
+        self.seg = a1.plot([], [], color=_RED, lw=2.2)[0]
+        self.ends = a1.plot([], [], "o", color=_RED)[0]
+        a1.plot(0, 0, "k+", ms=10)
+        a1.set(xlabel="x [m]", ylabel="y [m]", title="longest segment")
+        a1.set_aspect("equal", adjustable="box")
+        a1.locator_params(nbins=4)
+        self.lims = [a2.plot([], [], color=c, label=f"joint {i + 1}")[0] for i, c in enumerate((_BLUE, _ORANGE))]
+        self.used = a2.plot([], [], color="k", lw=3, alpha=0.35, label="used")[0]
+        a2.set(xlabel="s [m]", ylabel="speed [m/s]", title="speed each joint allows")
+        a2.legend(loc="upper left", fontsize=10)
+        a2.grid(alpha=0.3)
+
+    def draw(self, result: Ex2Result) -> None:
+        ws, seg, tm, path = result.workspace, result.segment, result.timing, result.path
+        b = ws.boundary(160)
+        b = b[np.isfinite(b).all(axis=1)]
+        self.ws.set_xy(b)
+        self.seg.set_data([seg.A[0], seg.B[0]], [seg.A[1], seg.B[1]])
+        self.ends.set_data([seg.A[0], seg.B[0]], [seg.A[1], seg.B[1]])
+        _fit(self.axes[0], np.concatenate([b, [[0.0, 0.0]]]), square=False)
+        x = np.linspace(path.lo, path.hi, 300)
+        s = x - path.lo
+        lim = tm.sdot_limits(x)
+        for i, ln in enumerate(self.lims):
+            ln.set_data(s, lim[:, i])
+        best = tm.sdot_max(x)
+        self.used.set_data(s, best)
+        self.axes[1].set_xlim(0, path.L)
+        self.axes[1].set_ylim(0, 3.0 * float(np.nanmax(best)))
 
 
 class Ex3Explorer(_Explorer):
@@ -178,7 +283,11 @@ class Ex3Explorer(_Explorer):
     False
     """
 
-    size = (8.0, 3.8)
+    exercise = "ex3"
+    keys: ClassVar[list[str]] = [
+        "T", "e_ratio_after_deadline", "meets_requirement", "sampled_ratio_after_deadline", "sampled_stable",
+    ]  # fmt: skip
+    size = (7.0, 3.4)
 
     def _controls(self, w: Any) -> dict[str, Any]:
         slider = dict(min=-1, max=2, step=0.01, base=10)
@@ -197,22 +306,26 @@ class Ex3Explorer(_Explorer):
         data = Ex3Data(v_max=float(v_max), a_max=float(a_max))
         return solve_ex3(data, gains=np.array([k_x, k_y, k_z], dtype=float), Tc=float(Tc), n_samples=401)
 
+    def setup(self, fig: Figure) -> None:
+        ax = self.axes = fig.subplots()
+        self.cont = ax.plot([], [], color=_RED, lw=2, label="continuous")[0]
+        self.samp = ax.plot([], [], color="k", lw=1, label="sampled")[0]
+        self.bound = ax.axhline(0, color=_GREY, ls="--", label=f"{EX3.fraction:.0%} of |e(0)|")
+        self.dead = ax.axvline(0, color=_BLUE, ls=":", label="deadline")
+        ax.set(xlabel="t [s]", ylabel="|e| [mm]", title="error norm")
+        ax.legend(loc="upper right", fontsize=10)
+        ax.grid(alpha=0.3)
+
     def draw(self, result: Ex3Result) -> None:
-        self.figure.clear()
-        ax = self.figure.subplots()
-        runs = {"continuous": result.run}
-        if result.run_sampled is not None:
-            runs[f"sampled, Tc = {self.controls['Tc'].value:.3g} s"] = result.run_sampled
-        error_norm_axes(ax, runs, result.data.fraction, result.deadline, "error norm")
-        top = 1.2 * float(np.linalg.norm(result.run.e[0])) * 1e3
-        ax.set_ylim(0, top)
-
-    def describe(self, result: Ex3Result) -> str:
-        return summary("ex3", result, ["T", "e_ratio_after_deadline", "meets_requirement",
-                                       "sampled_ratio_after_deadline", "sampled_stable"])  # fmt: skip
-
-
-def summary(exercise: str, result: Any, keys: list[str]) -> str:
-    """One line ``label = value`` of the given quantities (HTML), from the exercise's table of quantities."""
-    table = TABLES[exercise]
-    return "; ".join(f"{html.escape(table[k].label)} = <b>{html.escape(table[k].display(result))}</b>" for k in keys)
+        run = result.run
+        n = np.linalg.norm(run.e, axis=1) * 1e3
+        self.cont.set_data(run.t, n)
+        rd = result.run_sampled
+        if rd is not None:
+            self.samp.set_data(rd.t, np.linalg.norm(rd.e, axis=1) * 1e3)
+        else:
+            self.samp.set_data([], [])
+        self.bound.set_ydata([result.data.fraction * n[0]] * 2)
+        self.dead.set_xdata([result.deadline] * 2)
+        self.axes.set_xlim(0, result.traj.profile.T)
+        self.axes.set_ylim(0, 1.2 * n[0])

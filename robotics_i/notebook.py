@@ -1,8 +1,9 @@
 """Helpers for the book's chapters: insert computed values and figures into the prose (``myst_nb.glue``).
 
-Numbers are glued as plain Python numbers (numpy 2 scalars would show as
-``np.float64(...)``); figures are glued and closed so they appear once, where
-the text refers to them.
+Numbers are glued as plain Python numbers (numpy 2 scalars would show as ``np.float64(...)``); figures
+are glued as SVG (sharp on a phone and on paper) and closed so they appear once, where the text refers to
+them; :func:`show` displays HTML made by the package (answer boxes, practice problems, animations);
+:func:`theta` writes a kinematic expression in the book's notation, ``theta_i`` for the joint angles.
 """
 
 from __future__ import annotations
@@ -14,7 +15,17 @@ from pathlib import Path
 from matplotlib import pyplot as plt
 from matplotlib.figure import Figure
 
-__all__ = ["CHECK_MARKER", "glue_figure", "glue_markdown", "glue_math", "glue_value", "store_stated_outputs"]
+__all__ = [
+    "CHECK_MARKER",
+    "answer_boxes",
+    "glue_figure",
+    "glue_markdown",
+    "glue_math",
+    "glue_value",
+    "show",
+    "store_stated_outputs",
+    "theta",
+]
 
 CHECK_MARKER = "# NBVAL_CHECK_OUTPUT"
 
@@ -51,11 +62,38 @@ def glue_math(name: str, latex: str) -> None:
 
 
 def glue_figure(name: str, fig: Figure) -> None:
-    """Glue a figure for ``{glue:figure}`` and close it."""
+    """Glue a figure (as SVG) for ``{glue:figure}`` and close it."""
+    import io
+
+    from IPython.display import SVG
     from myst_nb import glue
 
-    glue(name, fig, display=False)
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", metadata={"Date": None})
     plt.close(fig)
+    glue(name, SVG(buf.getvalue()), display=False)
+
+
+def show(html: str) -> object:
+    """An HTML fragment made by the package, for display as a cell's output."""
+    from IPython.display import HTML
+
+    return HTML(html)
+
+
+def answer_boxes(exercise: str, result: object, uid: str) -> object:
+    """The self-checking answer boxes of a solved exercise (:func:`robotics_i.selfcheck.answer_boxes`)."""
+    from .selfcheck import answer_boxes as boxes
+
+    return show(boxes(exercise, result, uid=uid))
+
+
+def theta(expr: object, model: object) -> object:
+    """``expr`` with the model's joint symbols ``q_i`` written ``theta_i`` (the exam's notation)."""
+    import sympy as sp
+
+    q = model.q  # type: ignore[attr-defined]
+    return sp.sympify(expr).subs({qi: sp.Symbol(f"theta_{i + 1}", real=True) for i, qi in enumerate(q)})
 
 
 def store_stated_outputs(path: str | Path) -> bool:

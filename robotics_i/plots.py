@@ -1,9 +1,11 @@
 """Figures of the workbook, one function per question a figure answers.
 
-Each function takes a solved exercise and returns a matplotlib ``Figure``
-(axes labelled, units given); nothing here computes anything the solvers do
-not already provide, except sampling their results on a time or path grid.
-matplotlib is imported when this module is.
+Each function takes a solved exercise and returns a matplotlib ``Figure`` (axes labelled, units given);
+nothing here computes anything the solvers do not already provide, except sampling their results on a
+time or path grid.  The figures are drawn for a single column about 5 inches wide with large type
+(:data:`STYLE`), panels stacked rather than side by side, so that they stay legible when a phone shows
+them at 360 pixels; the book embeds them as SVG (sharp at any size and on paper).  matplotlib is imported
+when this module is.
 """
 
 from __future__ import annotations
@@ -30,6 +32,8 @@ from .uncertainty import image_polygon, worst_case_error
 P = ParamSpec("P")
 
 __all__ = [
+    "STYLE",
+    "WIDTH",
     "arm3d_figure",
     "discrete_vs_continuous_figure",
     "error_components_figure",
@@ -38,6 +42,7 @@ __all__ = [
     "executed_path_figure",
     "joint_motion_figure",
     "linearisation_figure",
+    "path_figure",
     "path_timing_figure",
     "singularity_figure",
     "speed_limits_figure",
@@ -47,9 +52,14 @@ __all__ = [
 
 _BLUE, _RED, _GREEN, _GREY, _ORANGE = "#1f77b4", "#d62728", "#2ca02c", "#7f7f7f", "#ff7f0e"
 
-# read at the width of a book page: larger type than matplotlib's default
+#: Width of a figure (in): one column of a book page, and about 1.3 times a phone's width.
+WIDTH = 5.2
+
+#: Large type: 13 pt drawn at 5.2 in stays above 11 px on a phone 360 px wide.
 STYLE: dict[RcKeyType, Any] = {
-    "font.size": 11, "axes.titlesize": 12, "legend.fontsize": 9, "figure.dpi": 110, "savefig.dpi": 110,
+    "font.size": 13, "axes.titlesize": 13, "axes.labelsize": 13, "xtick.labelsize": 12, "ytick.labelsize": 12,
+    "legend.fontsize": 11, "lines.linewidth": 1.8, "figure.dpi": 100, "savefig.dpi": 150,
+    "svg.fonttype": "path", "axes.titlelocation": "left",
 }  # fmt: skip
 
 
@@ -69,20 +79,29 @@ def _styled(fn: Callable[P, Figure]) -> Callable[P, Figure]:
     return wrapper
 
 
-def _fig(w: float = 7.5, h: float = 4.0, fig: Figure | None = None, **kw: Any) -> tuple[Figure, Any]:
-    """A new figure, or ``fig`` cleared and re-divided (the explorers redraw into one figure)."""
+def _fig(h: float = 3.8, fig: Figure | None = None, **kw: Any) -> tuple[Figure, Any]:
+    """A new figure one column wide, or ``fig`` cleared and re-divided (the explorers redraw into one figure)."""
     if fig is None:
-        fig, ax = plt.subplots(figsize=(w, h), layout="constrained", **kw)
+        fig, ax = plt.subplots(figsize=(WIDTH, h), layout="constrained", **kw)
         return fig, ax
     fig.clear()
     return fig, fig.subplots(**kw)
 
 
-def _axes(ax: Axes | None, w: float, h: float) -> tuple[Figure, Axes]:
+def _axes(ax: Axes | None, h: float) -> tuple[Figure, Axes]:
     """Draw into ``ax`` if given (part of a larger figure), else into a new figure."""
     if ax is None:
-        return _fig(w, h)
+        return _fig(h)
     return ax.get_figure(), ax  # type: ignore[return-value]  # an Axes of a Figure, never of a SubFigure here
+
+
+def _square(a: Axes, pts: np.ndarray, margin: float = 1.4) -> None:
+    m = margin * float(np.abs(pts).max())
+    a.set_xlim(-m, m)
+    a.set_ylim(-m, m)
+    a.set_aspect("equal")
+    a.axhline(0, color="k", lw=0.5)
+    a.axvline(0, color="k", lw=0.5)
 
 
 # ------------------------------------------------------------------------ exercise 1
@@ -90,37 +109,34 @@ def _axes(ax: Axes | None, w: float, h: float) -> tuple[Figure, Axes]:
 
 @_styled
 def uncertainty_figure(res: Ex1Result, *, fig: Figure | None = None) -> Figure:
-    """The joint-resolution box (left) and its image through ``J(theta_hat)`` (right), with the corners."""
+    """The joint-resolution box (top) and its image through ``J(theta_hat)`` (bottom), with the corners."""
     u = res.uncertainty
-    fig, (a1, a2) = _fig(9.0, 4.2, fig=fig, ncols=2)
+    fig, (a1, a2) = _fig(8.6, fig=fig, nrows=2, height_ratios=(1, 1.25))
     box = image_polygon(np.eye(2), u.resolution) * 1e3
     a1.add_patch(Polygon(box, closed=True, fc="#dbe9f6", ec=_BLUE))
     img = image_polygon(u.J, u.resolution) * 1e3
-    a2.add_patch(Polygon(img, closed=True, fc="#dbe9f6", ec=_BLUE, label="image of the box (linear)"))
+    a2.add_patch(Polygon(img, closed=True, fc="#dbe9f6", ec=_BLUE, label="image of the box, $J\\,\\Delta\\theta$"))
+    worst = {tuple(u.worst.signs), tuple(-s for s in u.worst.signs)}
     for c in u.corners:
-        worst = c is u.worst or np.allclose(c.dp, -u.worst.dp)
-        col = _RED if worst else _GREY
-        sg = "".join("+" if s > 0 else "-" for s in c.signs)
+        col = _RED if c.signs in worst else _GREY
+        sg = "".join("+" if s > 0 else "−" for s in c.signs)
         tip = (c.dq[0] * 1e3, c.dq[1] * 1e3)
-        a1.annotate("", xy=tip, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col})
-        a1.text(*(c.dq * 1e3 * 1.1), sg, ha="center", va="center", color=col)
+        a1.annotate("", xy=tip, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col, "lw": 1.5})
+        a1.annotate(f"({sg})", tip, xytext=(np.sign(tip[0]) * 8, np.sign(tip[1]) * 8), textcoords="offset points",
+                    ha="left" if tip[0] > 0 else "right", va="bottom" if tip[1] > 0 else "top", color=col)  # fmt: skip
         tip = (c.dp[0] * 1e3, c.dp[1] * 1e3)
         a2.annotate("", xy=tip, xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": col, "lw": 1.5})
-        a2.plot(*(c.dp_nonlinear * 1e3), "o", mfc="none", color=col, ms=7)
-        if c.signs[0] > 0:  # opposite corners have opposite images: label one of each pair
-            a2.annotate(f"{sg}: {c.norm * 1e3:.4f} mm", c.dp * 1e3, xytext=(10, 0), textcoords="offset points",
-                        ha="left", va="center", color=col, fontsize=9)  # fmt: skip
+        a2.plot(*(c.dp_nonlinear * 1e3), "o", mfc="none", color=col, ms=8)
+        # every corner labelled just beyond the tip of its own arrow, on the side away from the origin
+        a2.annotate(f"({sg}) {c.norm * 1e3:.4f} mm", tip, xytext=(np.sign(tip[0]) * 10, np.sign(tip[1]) * 4),
+                    textcoords="offset points", ha="left" if tip[0] > 0 else "right",
+                    va="bottom" if tip[1] > 0 else "top", color=col, fontsize=11)  # fmt: skip
     a2.plot([], [], "o", mfc="none", color=_GREY, label="exact $f(\\hat\\theta+\\Delta\\theta)-f(\\hat\\theta)$")
     a1.set(xlabel=r"$\Delta\theta_1$ [mrad]", ylabel=r"$\Delta\theta_2$ [mrad]", title="joint resolution box")
     a2.set(xlabel=r"$\Delta p_x$ [mm]", ylabel=r"$\Delta p_y$ [mm]", title="Cartesian uncertainty")
-    for a, pts in ((a1, box), (a2, img)):
-        m = 1.35 * np.abs(pts).max()
-        a.set_xlim(-m, m)
-        a.set_ylim(-m, m)
-        a.set_aspect("equal")
-        a.axhline(0, color="k", lw=0.5)
-        a.axvline(0, color="k", lw=0.5)
-    a2.legend(loc="lower right", fontsize=9)
+    _square(a1, box, 1.9)
+    _square(a2, img, 1.9)
+    fig.legend(*a2.get_legend_handles_labels(), loc="outside lower center", ncols=1, frameon=False)
     return fig
 
 
@@ -136,13 +152,13 @@ def linearisation_figure(res: Ex1Result, scales: np.ndarray | None = None) -> Fi
         r = worst_case_error(res.arm, u.q_hat, u.resolution * f)
         lin.append(r.max_norm)
         nonlin.append(max(np.linalg.norm(c.dp_nonlinear - c.dp) for c in r.corners))
-    fig, ax = _fig(6.5, 3.8)
+    fig, ax = _fig(4.0)
     ax.loglog(k, np.array(lin) * 1e3, color=_BLUE, label=r"worst case $\max\|J\Delta\theta\|$")
-    ax.loglog(k, np.array(nonlin) * 1e3, color=_RED, label="largest linearisation error at a corner")
+    ax.loglog(k, np.array(nonlin) * 1e3, color=_RED, label="largest linearisation error")
     ax.axvline(1, color=_GREY, ls=":", lw=1)
-    ax.text(1.1, ax.get_ylim()[0] * 3, "the exam's encoders", color=_GREY, fontsize=9)
-    ax.set(xlabel="box size / encoder resolution", ylabel="[mm]", title="first order vs exact error")
-    ax.legend(fontsize=9)
+    ax.text(1.15, ax.get_ylim()[0] * 3, "the exam's\nencoders", color=_GREY, fontsize=11)
+    ax.set(xlabel="box size / encoder resolution", ylabel="[mm]", title="first order vs exact")
+    ax.legend(loc="upper left")
     ax.grid(True, which="both", alpha=0.3)
     return fig
 
@@ -151,26 +167,32 @@ def linearisation_figure(res: Ex1Result, scales: np.ndarray | None = None) -> Fi
 
 
 @_styled
-def workspace_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
-    """The RP workspace with the longest segment A-B and the point E where it touches the inner circle."""
+def workspace_figure(res: Ex2Result, *, ax: Axes | None = None, answer: bool = True) -> Figure:
+    """The RP workspace, with the longest segment A-B and the point E where it touches the inner circle.
+
+    With ``answer=False`` only the workspace is drawn (the figure of a problem statement).
+    """
     ws, seg = res.workspace, res.segment
-    fig, ax = _axes(ax, 6.0, 5.0)
+    fig, ax = _axes(ax, 4.6)
     b = ws.boundary(400)
     ax.fill(b[:, 0], b[:, 1], fc="#e8f0f8", ec=_BLUE, lw=1.2, label="workspace")
-    ax.plot(*np.c_[seg.A, seg.B], color=_RED, lw=2.2, label=f"A-B, L = {seg.length:.4f} m")
-    for name, P, off in (("A", seg.A, (6, -12)), ("B", seg.B, (-14, 6))):
-        ax.plot(*P, "o", color=_RED)
-        ax.annotate(name, (P[0], P[1]), xytext=off, textcoords="offset points", fontsize=12, color=_RED)
-    if seg.touch is not None:
-        E = seg.touch
-        ax.plot([0, E[0]], [0, E[1]], ":", color=_GREY)
-        ax.plot(*E, "s", color=_GREEN)
-        ax.annotate("E", (E[0], E[1]), xytext=(6, 4), textcoords="offset points", fontsize=12, color=_GREEN)
-    ax.plot(0, 0, "k+", ms=10)
-    ax.set(xlabel="x [m]", ylabel="y [m]", title=f"longest straight path ({seg.family})")
+    if answer:
+        ax.plot(*np.c_[seg.A, seg.B], color=_RED, lw=2.4, label=f"A-B, L = {seg.length:.4f} m")
+        for name, P in (("A", seg.A), ("B", seg.B)):
+            ax.plot(*P, "o", color=_RED)
+            ax.annotate(name, (P[0], P[1]), xytext=(8 * np.sign(P[0] or 1), 8 * np.sign(P[1] or 1)),
+                        textcoords="offset points", fontsize=14, color=_RED, ha="center", va="center")  # fmt: skip
+        if seg.touch is not None:
+            E = seg.touch
+            ax.plot([0, E[0]], [0, E[1]], ":", color=_GREY)
+            ax.plot(*E, "s", color=_GREEN)
+            ax.annotate("E", (E[0], E[1]), xytext=(8, -10), textcoords="offset points", fontsize=14, color=_GREEN)
+    ax.plot(0, 0, "k+", ms=12)
+    title = f"longest straight path ({seg.family})" if answer else "workspace of the RP robot"
+    ax.set(xlabel="x [m]", ylabel="y [m]", title=title)
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower left", fontsize=9)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=2, frameon=False)
     return fig
 
 
@@ -187,31 +209,31 @@ def executed_path_figure(res: Ex2Result) -> Figure:
     d = (seg.B - seg.A) / seg.length
     n = np.array([-d[1], d[0]])
     dev = np.abs((p - seg.A) @ n).max()
-    fig, ax = _fig(6.0, 5.0)
+    fig, ax = _fig(4.6)
     b = res.workspace.boundary(400)
     ax.plot(b[:, 0], b[:, 1], color=_BLUE, lw=0.8)
-    ax.plot(*np.c_[seg.A, seg.B], color=_GREY, lw=6, alpha=0.35, label="desired segment")
+    ax.plot(*np.c_[seg.A, seg.B], color=_GREY, lw=7, alpha=0.35, label="desired segment")
     ax.plot(p[:, 0], p[:, 1], color=_RED, lw=1.5, label=r"$f(q(t))$, planned motion")
-    ax.plot(p[::100, 0], p[::100, 1], "o", color=_RED, ms=3, label=f"every {100 * m.t[1]:.3g} s")
+    ax.plot(p[::100, 0], p[::100, 1], "o", color=_RED, ms=4, label=f"every {100 * m.t[1]:.3g} s")
     ax.set(xlabel="x [m]", ylabel="y [m]", title=f"largest distance from the line: {dev:.1e} m")
     ax.set_aspect("equal")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower left", fontsize=9)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=2, frameon=False)
     return fig
 
 
 @_styled
 def path_timing_figure(res: Ex2Result) -> Figure:
-    """The timing law s(t) and the path speed sdot(t)."""
+    """The timing law s(t) (top) and the path speed sdot(t) (bottom)."""
     m = _samples(res)
-    fig, (a1, a2) = _fig(7.5, 3.6, ncols=2)
+    fig, (a1, a2) = _fig(6.4, nrows=2, sharex=True)
     a1.plot(m.t, m.s, color=_BLUE)
-    a1.set(xlabel="t [s]", ylabel="s [m]", title="timing law s(t)")
+    a1.set(ylabel="s [m]", title="timing law s(t)")
     a2.plot(m.t, m.sdot, color=_RED)
     i = int(np.argmin(m.sdot))
     a2.plot(m.t[i], m.sdot[i], "o", color=_GREEN)
-    a2.annotate(f"min {res.min_path_speed:.4f} m/s (at E)", (m.t[i], m.sdot[i]), xytext=(0, 12),
-                textcoords="offset points", ha="center", fontsize=9)  # fmt: skip
+    a2.annotate(f"min {res.min_path_speed:.4f} m/s", (m.t[i], m.sdot[i]), xytext=(0, 14),
+                textcoords="offset points", ha="center", fontsize=11)  # fmt: skip
     a2.set(xlabel="t [s]", ylabel=r"$\dot s$ [m/s]", title="path speed", ylim=(0, None))
     for a in (a1, a2):
         a.grid(alpha=0.3)
@@ -220,24 +242,22 @@ def path_timing_figure(res: Ex2Result) -> Figure:
 
 @_styled
 def joint_motion_figure(res: Ex2Result) -> Figure:
-    """Joint positions and velocities of the minimum-time motion, with the velocity limits."""
+    """Joint positions and velocities of the minimum-time motion, with the velocity limits, stacked."""
     m = _samples(res)
     V = res.timing.V
-    fig, axes = _fig(8.0, 5.2, nrows=2, ncols=2, sharex=True)
+    fig, axes = _fig(8.8, nrows=4, sharex=True)
     names = [("q_1", "deg", 180 / np.pi), ("q_2", "m", 1.0)]
     vunits = ["deg/s", "m/s"]
     for i, (nm, unit, f) in enumerate(names):
-        axes[i, 0].plot(m.t, m.q[:, i] * f, color=_BLUE)
-        axes[i, 0].set(ylabel=f"${nm}$ [{unit}]")
-        axes[i, 1].plot(m.t, m.qdot[:, i] * f, color=_RED)
+        axes[2 * i].plot(m.t, m.q[:, i] * f, color=_BLUE)
+        axes[2 * i].set(ylabel=f"${nm}$ [{unit}]")
+        axes[2 * i + 1].plot(m.t, m.qdot[:, i] * f, color=_RED)
         for sgn in (1, -1):
-            axes[i, 1].axhline(sgn * V[i] * f, color=_GREY, ls="--", lw=1)
-        axes[i, 1].set(ylabel=rf"$\dot {nm}$ [{vunits[i]}]", ylim=(-1.15 * V[i] * f, 1.15 * V[i] * f))
-    axes[1, 0].set_xlabel("t [s]")
-    axes[1, 1].set_xlabel("t [s]")
-    axes[0, 1].set_title("velocities (limits dashed)")
-    axes[0, 0].set_title("positions")
-    for a in axes.ravel():
+            axes[2 * i + 1].axhline(sgn * V[i] * f, color=_GREY, ls="--", lw=1)
+        axes[2 * i + 1].set(ylabel=rf"$\dot {nm}$ [{vunits[i]}]", ylim=(-1.15 * V[i] * f, 1.15 * V[i] * f))
+    axes[0].set_title("joint positions and velocities (limits dashed)")
+    axes[-1].set_xlabel("t [s]")
+    for a in axes:
         a.grid(alpha=0.3)
     return fig
 
@@ -249,16 +269,16 @@ def speed_limits_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
     x = np.linspace(path.lo, path.hi, 1201)
     s = x - path.lo
     lim = tm.sdot_limits(x)
-    fig, ax = _axes(ax, 7.0, 3.8)
+    fig, ax = _axes(ax, 4.4)
     for i, col in enumerate((_BLUE, _ORANGE)):
         ax.plot(s, lim[:, i], color=col, label=f"joint {i + 1}: $V_{i + 1}/|q_{i + 1}'(s)|$")
-    ax.plot(s, tm.sdot_max(x), color="k", lw=2.5, alpha=0.35, label=r"$\dot s_{\max}(s)$ (used)")
+    ax.plot(s, tm.sdot_max(x), color="k", lw=3, alpha=0.35, label=r"$\dot s_{\max}(s)$, used")
     for lo, hi, j in zip(tm.breaks[:-1], tm.breaks[1:], tm.saturated, strict=True):
-        ax.axvspan(lo - path.lo, hi - path.lo, color=(_BLUE, _ORANGE)[j], alpha=0.08)
+        ax.axvspan(lo - path.lo, hi - path.lo, color=(_BLUE, _ORANGE)[j], alpha=0.1)
     top = 3.0 * float(np.nanmax(tm.sdot_max(x)))
     ax.set(xlabel="s [m]", ylabel="speed [m/s]", ylim=(0, top), title="which joint limits the speed (shaded)")
-    ax.legend(fontsize=8, loc="upper left")
     ax.grid(alpha=0.3)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=2, frameon=False)
     return fig
 
 
@@ -268,20 +288,36 @@ def speed_limits_figure(res: Ex2Result, *, ax: Axes | None = None) -> Figure:
 @_styled
 def arm3d_figure(res: Ex3Result) -> Figure:
     """The arm at theta(0), the desired path A-B and the path the end effector actually follows."""
+    return _arm3d(res, res.run.p)
+
+
+@_styled
+def path_figure(res: Ex3Result) -> Figure:
+    """The problem of exercise 3 drawn: the arm at theta(0) and the desired path A-B (no answer shown)."""
+    return _arm3d(res, None)
+
+
+def _arm3d(res: Ex3Result, followed: np.ndarray | None) -> Figure:
     pts = res.arm.link_points(res.q0)
-    fig = plt.figure(figsize=(6.5, 5.5), layout="constrained")
+    fig = plt.figure(figsize=(WIDTH, 5.0), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     ax.plot(*pts.T, "-o", color=_BLUE, lw=3, ms=5, label=r"arm at $\theta(0)$")
     A, B = res.traj.A, res.traj.B
-    ax.plot(*np.c_[A, B], color=_GREY, lw=3, alpha=0.6, label="desired path A-B")
-    ax.plot(*res.run.p.T, color=_RED, lw=1.5, label="end effector (controlled)")
-    ax.plot([0, 0], [0, 0], [-0.5, 1.5], "k:", lw=1, label="axis of joint 1")
+    ax.plot(*np.c_[A, B], color=_GREY, lw=3, alpha=0.7, label="desired path A-B")
+    if followed is not None:
+        ax.plot(*followed.T, color=_RED, lw=1.6, label="end effector (controlled)")
+    zs = np.concatenate([pts[:, 2], [A[2], B[2]]])
+    ax.plot([0, 0], [0, 0], [min(zs.min(), 0) - 0.3, zs.max() + 0.3], "k:", lw=1, label="axis of joint 1")
     for name, P in (("A", A), ("B", B)):
-        ax.text(*P, f" {name}", color="k")
-    ax.set(xlabel="x [m]", ylabel="y [m]", zlabel="z [m]")
-    ax.set_box_aspect((1.2, 2.4, 1.0))
+        ax.text(*P, f"  {name}", color="k", fontsize=14)
+    allp = np.concatenate([pts, [A, B]])
+    lo, hi = allp.min(axis=0) - 0.15, allp.max(axis=0) + 0.15
+    ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xlabel="x [m]", ylabel="y [m]",
+           zlabel="z [m]")  # fmt: skip
+    ax.set_box_aspect(tuple(hi - lo))
+    ax.locator_params(nbins=4)
     ax.view_init(elev=22, azim=-60)
-    ax.legend(fontsize=8, loc="upper right")
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=2, frameon=False)
     return fig
 
 
@@ -289,9 +325,9 @@ def arm3d_figure(res: Ex3Result) -> Figure:
 def error_components_figure(res: Ex3Result) -> Figure:
     """The three Cartesian error components over time (the sketch the exam asks for)."""
     run = res.run
-    fig, ax = _fig(7.0, 3.8)
+    fig, ax = _fig(3.9)
     for i, (nm, col) in enumerate(zip("xyz", (_BLUE, _RED, _GREEN), strict=True)):
-        ax.plot(run.t, run.e[:, i] * 1e3, color=col, lw=2 if i == 1 else 1.2, label=f"$e_{nm}$")
+        ax.plot(run.t, run.e[:, i] * 1e3, color=col, lw=2.4 if i == 1 else 1.4, label=f"$e_{nm}$")
     ax.axvline(res.deadline, color=_GREY, ls=":")
     ax.set(xlabel="t [s]", ylabel="error [mm]", title="Cartesian error components")
     ax.legend()
@@ -302,7 +338,7 @@ def error_components_figure(res: Ex3Result) -> Figure:
 def error_norm_axes(ax: Axes, runs: dict[str, ClosedLoopRun], fraction: float, deadline: float, title: str) -> None:
     """Draw ``|e(t)|`` of one or more runs (label -> run) with the bound ``fraction |e(0)|`` and the deadline."""
     n0 = float(np.linalg.norm(next(iter(runs.values())).e[0]))
-    for (label, run), col, lw in zip(runs.items(), (_RED, "k", _BLUE), (2.0, 1.0, 1.0), strict=False):
+    for (label, run), col, lw in zip(runs.items(), (_RED, "k", _BLUE), (2.2, 1.2, 1.2), strict=False):
         ax.plot(run.t, np.linalg.norm(run.e, axis=1) * 1e3, color=col, lw=lw, label=label)
     ax.axhline(fraction * n0 * 1e3, color=_GREY, ls="--", label=f"{fraction:.0%} of $\\|e(0)\\|$")
     ax.axvline(deadline, color=_BLUE, ls=":", label=f"deadline {deadline:.4f} s")
@@ -314,8 +350,8 @@ def error_norm_axes(ax: Axes, runs: dict[str, ClosedLoopRun], fraction: float, d
 @_styled
 def error_norm_figure(res: Ex3Result) -> Figure:
     """``|e(t)|`` with the required bound and the deadline."""
-    fig, ax = _fig(7.0, 3.8)
-    error_norm_axes(ax, {r"$\|e(t)\|$": res.run}, res.data.fraction, res.deadline, "error norm with the smallest gains")
+    fig, ax = _fig(3.9)
+    error_norm_axes(ax, {r"$\|e(t)\|$": res.run}, res.data.fraction, res.deadline, "error norm, smallest gains")
     if res.e_ratio_at_deadline is not None:
         ax.plot(res.deadline, res.e_ratio_at_deadline * np.linalg.norm(res.e0) * 1e3, "o", color=_BLUE)
     return fig
@@ -323,22 +359,22 @@ def error_norm_figure(res: Ex3Result) -> Figure:
 
 @_styled
 def singularity_figure(res: Ex3Result) -> Figure:
-    """``det J`` and the distances to the singular sets along the motion, and the joint velocities."""
+    """``det J`` and the distances to the singular sets along the motion (top), and the joint velocities."""
     run = res.run
     a2, a3 = res.arm.values[:2]
-    fig, (a1, a2x) = _fig(8.5, 3.8, ncols=2)
-    a1.plot(run.t, run.det_J, color="k", label=r"$\det J(\theta(t))$ [m$^3$]")
-    a1.plot(run.t, run.dist_z0, color=_BLUE, label="distance from axis $z_0$ [m]")
-    a1.plot(run.t, (a2 + a3) - run.reach, color=_ORANGE, label="margin to outer reach [m]")
-    a1.plot(run.t, run.reach - abs(a2 - a3), color=_GREEN, label="margin to inner reach [m]")
+    fig, (a1, a2x) = _fig(7.6, nrows=2, sharex=True)
+    a1.plot(run.t, run.det_J, color="k", label=r"$\det J$ [m$^3$]")
+    a1.plot(run.t, run.dist_z0, color=_BLUE, label="distance from $z_0$ [m]")
+    a1.plot(run.t, (a2 + a3) - run.reach, color=_ORANGE, label="to outer reach [m]")
+    a1.plot(run.t, run.reach - abs(a2 - a3), color=_GREEN, label="to inner reach [m]")
     a1.axhline(0, color=_GREY, lw=0.8)
-    a1.set(xlabel="t [s]", title="distance from singularities")
-    a1.legend(fontsize=8)
+    a1.set(title="distance from singularities")
+    a1.legend(fontsize=10, ncols=2)
     for i, col in enumerate((_BLUE, _RED, _GREEN)):
         a2x.plot(run.t, run.qdot[:, i], color=col, label=rf"$\dot\theta_{i + 1}$")
     a2x.axhline(0, color=_GREY, lw=0.8)
     a2x.set(xlabel="t [s]", ylabel="[rad/s]", title="joint velocities")
-    a2x.legend(fontsize=9)
+    a2x.legend(ncols=3)
     for a in (a1, a2x):
         a.grid(alpha=0.3)
     return fig
@@ -346,17 +382,17 @@ def singularity_figure(res: Ex3Result) -> Figure:
 
 @_styled
 def discrete_vs_continuous_figure(res: Ex3Result, run_d: ClosedLoopRun) -> Figure:
-    """The sampled implementation beside the continuous law: ``e_y`` and their difference."""
+    """The sampled implementation beside the continuous law: ``e_y`` (top) and their difference."""
     run = res.run
-    fig, (a1, a2) = _fig(8.5, 3.6, ncols=2)
-    a1.plot(run.t, run.e[:, 1] * 1e3, color=_RED, lw=2, label="continuous")
-    a1.plot(run_d.t[::20], run_d.e[::20, 1] * 1e3, ".", color="k", ms=3, label="sampled (every 20th sample)")
-    a1.set(xlabel="t [s]", ylabel=r"$e_y$ [mm]", title="continuous vs sampled law")
-    a1.legend(fontsize=9)
+    fig, (a1, a2) = _fig(6.6, nrows=2, sharex=True)
+    a1.plot(run.t, run.e[:, 1] * 1e3, color=_RED, lw=2.2, label="continuous")
+    a1.plot(run_d.t[::20], run_d.e[::20, 1] * 1e3, ".", color="k", ms=4, label="sampled (every 20th)")
+    a1.set(ylabel=r"$e_y$ [mm]", title="continuous vs sampled law")
+    a1.legend()
     cont = np.stack([np.interp(run_d.t, run.t, run.e[:, i]) for i in range(run.e.shape[1])], axis=1)
     diff = run_d.e - cont
     a2.plot(run_d.t, np.linalg.norm(diff, axis=1) * 1e3, color=_BLUE)
-    a2.set(xlabel="t [s]", ylabel="[mm]", title="|sampled - continuous| error")
+    a2.set(xlabel="t [s]", ylabel="[mm]", title="|sampled − continuous| error")
     for a in (a1, a2):
         a.grid(alpha=0.3)
     return fig

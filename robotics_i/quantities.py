@@ -27,7 +27,7 @@ import numpy as np
 
 from .tolerances import ANSWER_REL
 
-__all__ = ["TABLES", "Quantity", "Table", "answer_ok", "to_json", "to_markdown", "to_text"]
+__all__ = ["TABLES", "Quantity", "Table", "answer_ok", "html_math", "to_json", "to_markdown", "to_text", "tolerance"]
 
 RAD2DEG = 180.0 / math.pi
 XYZ = ("x", "y", "z")
@@ -143,6 +143,19 @@ class Quantity:
         return "(" + ", ".join(f"{_num(x, self.decimals)} {u}" for x, u in zip(val, units, strict=True)) + ")"
 
 
+def html_math(text: str) -> str:
+    """``$...$`` math of a label written for MathJax inside HTML: ``\\(...\\)``.
+
+    Examples
+    --------
+    >>> html_math("smallest $k_x$")
+    'smallest \\(k_x\\)'
+    """
+    import re
+
+    return re.sub(r"\$([^$]+)\$", r"\\(\1\\)", text)
+
+
 def _num(x: float, decimals: int, scale: float | None = None) -> str:
     """Fixed decimals, or scientific notation when the values (``scale``: the largest) would show as 0 or be huge."""
     m = abs(float(x)) if scale is None else scale
@@ -224,6 +237,12 @@ def to_markdown(table: Table, result: Any, keys: list[str] | None = None, *, bol
     return "\n".join(lines)
 
 
+def tolerance(q: Quantity, value: float) -> float:
+    """The tolerance of an answer box: half a unit of the last digit shown, or
+    :data:`~robotics_i.tolerances.ANSWER_REL` of the value, whichever is larger (display units)."""
+    return max(0.5 * 10.0**-q.decimals, ANSWER_REL * abs(value))
+
+
 def answer_ok(q: Quantity, result: Any, given: float, component: int = 0) -> bool:
     """Whether a reader's number is right for an answer box: within half a unit of the last digit shown or
     within :data:`~robotics_i.tolerances.ANSWER_REL` of the value, whichever is larger (display units).
@@ -237,7 +256,7 @@ def answer_ok(q: Quantity, result: Any, given: float, component: int = 0) -> boo
     """
     val = q.shown(result)
     x = val if q.kind == "number" else val[component]
-    return abs(given - x) <= max(0.5 * 10.0**-q.decimals, ANSWER_REL * abs(x))
+    return abs(given - x) <= tolerance(q, x)
 
 
 # ------------------------------------------------------------------------ the tables

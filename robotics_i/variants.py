@@ -22,7 +22,7 @@ from .exam import Ex1Data, Ex2Data, Ex3Data
 from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
 from .kinematics import SingularConfigurationError, UnreachablePointError, anthropomorphic_arm, anthropomorphic_inverse
 
-__all__ = ["EXERCISES", "SOLUTION_KEYS", "Variant", "data_markdown", "first_seed", "solution_markdown", "variant"]
+__all__ = ["EXERCISES", "PICKS", "Variant", "bank", "first_seed", "variant"]
 
 EXERCISES = ("ex1", "ex2", "ex3")
 DEG = np.pi / 180.0
@@ -83,12 +83,21 @@ def _ex3(rng: np.random.Generator) -> Ex3Data:
 
     A = point()
     B = A + rng.uniform(-1.0, 1.0, size=3).round(2) * rng.choice([0.3, 1.0])
+    planar = rng.uniform() < 0.25  # the whole task in a vertical plane through z0: the base need not turn
+    if planar:  # a coordinate plane, so that rounding the data keeps it exactly planar
+        u = np.array([(1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0)][rng.integers(4)])
+        rho = float(np.hypot(*A[:2]))
+        A = np.array([*(u * rho), A[2]]).round(2)
+        B = np.array([*(u * (rho + rng.uniform(-0.6, 0.6))), A[2] + rng.uniform(-0.6, 0.6)]).round(2)
     v_max = round(float(rng.uniform(0.2, 1.0)), 1)
     a_max = round(float(rng.uniform(0.5, 5.0)), 1)
     arm = anthropomorphic_arm(a2, a3)
     q_A = anthropomorphic_inverse(A, arm, elbow="down" if rng.integers(2) == 0 else "up")
     mask = rng.choice([0.0, 1.0], size=3)
     mask[rng.integers(3)] = 1.0  # start off the path: at least one joint away from the inverse kinematics of A
+    if planar:
+        mask[0] = 0.0
+        mask[1 + rng.integers(2)] = 1.0
     theta0 = q_A + mask * rng.choice([-1.0, 1.0], size=3) * rng.uniform(0.05, 0.2, size=3)
     fraction = float(rng.choice([0.02, 0.05, 0.1]))
     share = float(rng.choice([0.2, 0.25, 0.5]))
@@ -179,54 +188,47 @@ def first_seed(exercise: str, feature: str, *, start: int = 0, limit: int = 200)
     raise ValueError(f"feature: no variant of {exercise} with {feature!r} in seeds {start}..{start + limit - 1}")
 
 
-def _table(rows: list[tuple[str, str]], head: tuple[str, str]) -> str:
-    return f"| {head[0]} | {head[1]} |\n|---|---|\n" + "\n".join(f"| {a} | {b} |" for a, b in rows)
-
-
-def _vec(x: Any, nd: int = 4) -> str:
-    return "(" + ", ".join(f"{round(float(c), nd) + 0.0:.{nd}f}" for c in np.atleast_1d(x)) + ")"
-
-
-def data_markdown(var: Variant) -> str:
-    """The variant's data as a Markdown table (lengths in m, angles in degrees)."""
-    d = var.data
-    if isinstance(d, Ex1Data):
-        rows = [
-            ("link lengths $l_1$, $l_2$", f"{d.l1:g} m, {d.l2:g} m"),
-            ("encoder pulses per turn", f"{d.pulses[0]}, {d.pulses[1]}"),
-            ("counts per pulse (quadrature)", f"{d.quadrature}"),
-            ("nominal configuration", ", ".join(f"{x / DEG:g}°" for x in d.theta_hat)),
-        ]
-    elif isinstance(d, Ex2Data):
-        rows = [
-            ("range of $q_1$", " to ".join(f"{x / DEG:g}°" for x in d.q1_range)),
-            ("range of $q_2$", " to ".join(f"{x:g} m" for x in d.q2_range)),
-            ("velocity limits", f"{d.V[0] / DEG:g} °/s, {d.V[1]:g} m/s"),
-        ]
-    else:
-        rows = [
-            ("link lengths $a_2$, $a_3$ (Tab. 1 otherwise)", f"{d.a2:g} m, {d.a3:g} m"),
-            ("$A$, $B$", f"{_vec(d.A, 2)} m, {_vec(d.B, 3)} m"),
-            ("$v_{\\max}$, $a_{\\max}$", f"{d.v_max:g} m/s, {d.a_max:g} m/s²"),
-            ("$\\theta(0)$", ", ".join(f"{x / DEG:.4f}°" for x in d.theta0)),
-            ("requirement", f"$\\lVert e\\rVert \\le {d.fraction:g}\\,\\lVert e(0)\\rVert$ from "
-                            f"$t = {d.deadline_fraction_of_T:g}\\,T$ on"),
-        ]  # fmt: skip
-    return _table(rows, ("datum", "value"))
-
-
-#: The quantities a variant's solution shows, by exercise (keys of :data:`robotics_i.quantities.TABLES`).
-SOLUTION_KEYS = {
-    "ex1": ["p_hat", "dtheta", "worst_signs", "max_norm_mm"],
-    "ex2": ["A", "B", "L", "segment_family", "touch_point", "T", "limiting_joint", "saturated_fraction",
-            "max_abs_qdot"],
-    "ex3": ["L", "profile", "T", "e0", "k_min", "e_ratio_at_deadline", "meets_singularity", "singularity_margin",
-            "joints_move", "all_joints_move"],
+#: Characters each practice bank shows first (a feature substring each), then the following seeds.
+PICKS = {
+    "ex1": ["opposite signs", "quadrature x4", "close to a singular configuration", "equal signs"],
+    "ex2": ["joint 2 saturated on part", "does not touch", "tangent chord", "joint 1 saturated on the whole path",
+            "joint 2 saturated on the whole path"],
+    "ex3": ["triangular", "initial error on 3 axes", "some joint stays still", "trapezoidal",
+            "initial error on 2 axes"],
 }  # fmt: skip
 
 
-def solution_markdown(var: Variant) -> str:
-    """The variant's answers as a Markdown table, rendered from the exercise's table of quantities."""
-    from .quantities import TABLES, to_markdown
+def bank(exercise: str, n: int = 12) -> list[Variant]:
+    """``n`` practice variants of an exercise: first one of each character of :data:`PICKS`, then the next seeds.
 
-    return to_markdown(TABLES[var.exercise], var.result, SOLUTION_KEYS[var.exercise])
+    The same for every call (the seeds are searched in order), so the book's practice pages and the exam
+    sheets made from the same seeds agree.
+
+    Examples
+    --------
+    >>> [v.seed for v in bank("ex2", 4)] == [v.seed for v in bank("ex2", 4)]
+    True
+    """
+    v.choice(exercise, "exercise", EXERCISES)
+    n = v.positive_int(n, "n", 200)
+    chosen: list[Variant] = []
+    used: set[int] = set()
+    for feature in PICKS[exercise]:
+        start = 0
+        while len(chosen) < n:
+            try:
+                seed = first_seed(exercise, feature, start=start, limit=120)
+            except ValueError:  # no such variant among the first seeds: leave the character out
+                break
+            if seed not in used:
+                used.add(seed)
+                chosen.append(variant(exercise, seed))
+                break
+            start = seed + 1
+    seed = 0
+    while len(chosen) < n:
+        if seed not in used:
+            used.add(seed)
+            chosen.append(variant(exercise, seed))
+        seed += 1
+    return chosen
