@@ -1,0 +1,446 @@
+"""Kinematics of any serial chain of revolute and prismatic joints, from its Denavit-Hartenberg table.
+
+A :class:`SerialChain` is a DH table, one :class:`Joint` per row, in one of two conventions, with
+optional base and tool transforms, ``T(q) = base A_1(q_1) ... A_n(q_n) tool``:
+
+* ``"standard"``: ``A_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``; joint ``i`` turns about, or
+  slides along, the axis ``z_{i-1}`` of frame ``i - 1``.
+* ``"modified"`` (Craig): ``A_i = Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)``; row ``i`` holds
+  the twist and length of the *preceding* link, as the Robotics Toolbox's ``RevoluteMDH`` and
+  ``PrismaticMDH`` do, and joint ``i`` moves about or along ``z_i``.
+
+Its kinematics are derived once with sympy (:attr:`SerialChain.symbolic`, a :class:`ChainExpressions`
+cached per chain): the pose ``T(q)``, the geometric Jacobian ``J(q)`` (6 x n, linear-velocity rows
+first) in the frame of ``T`` and in the end-effector frame, and for three joints the factored
+determinant of the position rows.  The numeric methods evaluate the *same* expressions through
+:func:`robotics_i._lambdify.vectorize` (``lambdify(cse=True)``), vectorised over any batch of
+configurations of shape ``(..., n)`` (rad for revolute joints, m for prismatic ones).
+
+How constants enter the formulas, so that they read as in a textbook:
+
+* every nonzero length (``a``, and ``d`` of a revolute joint or the offset ``d`` of a prismatic one)
+  becomes a symbol, ``a1``, ``d1``, ... (``a0``, ``a1``, ... in the modified convention, after
+  Craig's ``a_{i-1}``), whose value is passed in numerically at evaluation: ``simplify`` and
+  ``factor`` then work on exact expressions (with floats, ``factor`` gives float-coefficient noise),
+  and a printed ``det J`` names the lengths it depends on;
+* a DH angle within :data:`ANGLE_SNAP_TOL` of a multiple of pi/12 becomes that exact multiple, so
+  ``cos(-pi/2)`` is exactly 0 (never ``nsimplify``); any other angle becomes a symbol too, ``alpha1``
+  or ``theta1``, for the same reasons and because sympy builds products of Floats about twice as
+  slowly;
+* base and tool entries within :data:`ANGLE_SNAP_TOL` of an integer become that integer, others
+  stay sympy Floats.
+
+Examples
+--------
+>>> arm = SerialChain("3R", "standard", [Joint("R", alpha=np.pi / 2), Joint("R", a=1.5), Joint("R", a=1.0)])
+>>> arm.symbolic.p[0]
+a2*cos(q1)*cos(q2) + a3*cos(q1)*cos(q2 + q3)
+>>> arm.symbolic.det_J
+-a2*a3*(a2*cos(q2) + a3*cos(q2 + q3))*sin(q3)
+>>> arm.p([0.0, 0.0, np.pi / 2]).round(12).tolist()
+[1.5, 0.0, 1.0]
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+import numpy as np
+import sympy as sp
+from numpy.typing import ArrayLike, NDArray
+from sympy.simplify.fu import TR5, TR10i
+
+from . import _validate as v
+from ._lambdify import vectorize
+
+__all__ = [
+    "ANGLE_SNAP_TOL",
+    "ROTATION_TOL",
+    "SINGULAR_TOL",
+    "ChainExpressions",
+    "Joint",
+    "SerialChain",
+]
+
+#: A DH angle (rad) this close to a multiple of pi/12 is taken as that exact multiple; a base or tool
+#: entry this close to an integer as that integer.
+ANGLE_SNAP_TOL = 1e-12
+#: Largest ``|R^T R - I|`` entry accepted for the rotation part of ``base`` and ``tool``.
+ROTATION_TOL = 1e-9
+#: Default tolerance of :meth:`SerialChain.is_singular` (a ratio, free of units).
+SINGULAR_TOL = 1e-9
+# Entries of the symbolic matrices are tidied only up to this many expanded terms (a cost bound).
+_TIDY_MAX_TERMS = 8
+# ``det J_p`` is simplified and factored only up to this many expanded terms (simplify is slow beyond).
+_DET_SIMPLIFY_MAX_TERMS = 32
+
+JointType = Literal["R", "P"]
+Convention = Literal["standard", "modified"]
+
+
+@dataclass(frozen=True)
+class Joint:
+    """One row of a DH table.
+
+    Parameters
+    ----------
+    type : {"R", "P"}
+        ``"R"``: the joint variable adds to ``theta``; ``"P"``: it adds to ``d``.
+    a, d : float
+        Link length and offset (m). For ``"P"``, ``d`` is the constant offset added to ``q``.
+    alpha, theta : float
+        Twist and angle (rad). For ``"R"``, ``theta`` is the constant offset added to ``q``; for
+        ``"P"``, the fixed angle.
+    flip : bool
+        The joint moves in the negative sense: ``-q`` enters instead of ``q``.
+
+    Examples
+    --------
+    >>> Joint("P", theta=-np.pi / 2, a=0.0203)
+    Joint(type='P', a=0.0203, alpha=0.0, d=0.0, theta=-1.5707963267948966, flip=False)
+    """
+
+    type: JointType
+    a: float = 0.0
+    alpha: float = 0.0
+    d: float = 0.0
+    theta: float = 0.0
+    flip: bool = False
+
+    def __post_init__(self) -> None:
+        v.choice(self.type, "type", ("R", "P"))
+        for name in ("a", "alpha", "d", "theta"):
+            object.__setattr__(self, name, v.real(getattr(self, name), name))
+        if not isinstance(self.flip, bool | np.bool_):
+            raise v.InvalidParameterError("flip", f"must be True or False, got {self.flip!r}")
+        object.__setattr__(self, "flip", bool(self.flip))
+
+
+def _transform(value: ArrayLike, name: str) -> NDArray[np.float64]:
+    """A finite proper homogeneous transform (read-only copy), or :class:`InvalidParameterError`."""
+    try:
+        M = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise v.InvalidParameterError(name, f"must be a 4x4 homogeneous transform, got {value!r}") from None
+    if M.shape != (4, 4):
+        raise v.InvalidParameterError(name, f"must be a 4x4 homogeneous transform, got shape {M.shape}")
+    if not np.all(np.isfinite(M)):
+        raise v.InvalidParameterError(name, "must be finite (found NaN or inf)")
+    if not np.array_equal(M[3], [0.0, 0.0, 0.0, 1.0]):
+        raise v.InvalidParameterError(name, f"last row must be [0, 0, 0, 1], got {M[3].tolist()}")
+    R = M[:3, :3]
+    err = float(np.max(np.abs(R.T @ R - np.eye(3))))
+    if not err <= ROTATION_TOL:
+        raise v.InvalidParameterError(
+            name, f"rotation part must be orthonormal within {ROTATION_TOL:g} (max |R^T R - I| = {err:.2g})"
+        )
+    if np.linalg.det(R) < 0:
+        raise v.InvalidParameterError(name, "rotation part must have det +1, got a reflection (det -1)")
+    M.setflags(write=False)
+    return M
+
+
+def _entry(x: float) -> sp.Expr:
+    k = round(x)
+    return sp.Integer(k) if abs(x - k) <= ANGLE_SNAP_TOL else sp.Float(x)
+
+
+def _expanded_terms(e: sp.Expr) -> int:
+    """An upper bound on the number of terms of ``expand(e)``, without expanding."""
+    if e.is_Add:
+        return sum(_expanded_terms(t) for t in e.args)
+    if e.is_Mul:
+        return math.prod(_expanded_terms(f) for f in e.args)
+    if e.is_Pow and e.exp.is_Integer and e.exp > 0:
+        return _expanded_terms(e.base) ** int(e.exp)
+    return 1
+
+
+def _tidy(e: sp.Expr) -> sp.Expr:
+    """A cheap tidy-up (unlike ``simplify``): expand, cancel ``sin^2 + cos^2``, fold ``cos a cos b - sin a sin b``.
+
+    Only for entries of at most :data:`_TIDY_MAX_TERMS` expanded terms; larger ones (wrists of 6- and
+    7-joint arms) are left as products, which cost nothing to build and which ``cse`` compiles well.
+    """
+    if _expanded_terms(e) > _TIDY_MAX_TERMS:
+        return e
+    x = sp.expand(e)
+    y = sp.expand(TR5(x))  # sin^2 -> 1 - cos^2, so that sin^2 + cos^2 cancels
+    return TR10i(y if sp.count_ops(y) < sp.count_ops(x) else x)
+
+
+def _rot_trans(axis: int, angle: sp.Expr, shift: sp.Expr) -> sp.Matrix:
+    """Rotation by ``angle`` about, and translation by ``shift`` along, axis x (0) or z (2); they commute."""
+    c, s = sp.cos(angle), sp.sin(angle)
+    if axis == 0:
+        return sp.Matrix([[1, 0, 0, shift], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]])
+    return sp.Matrix([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, shift], [0, 0, 0, 1]])
+
+
+class ChainExpressions:
+    """Symbolic kinematics of one chain, built by :attr:`SerialChain.symbolic` (cached; do not mutate).
+
+    Attributes
+    ----------
+    q : tuple of sympy.Symbol
+        Joint variables ``q1 ... qn``.
+    params : tuple of sympy.Symbol
+        Symbols of the nonzero lengths and of the angles that are not multiples of pi/12; ``values``
+        holds their numbers (m, rad), in the same order.
+    frames : tuple of sympy.ImmutableMatrix
+        The base, frames 1 to n and the tool frame, each a 4x4 transform in the frame of ``T``.
+    T, R, p : sympy.ImmutableMatrix
+        End-effector pose (4x4), its rotation (3x3) and position (3x1).
+
+    The Jacobians and the determinant are built on first use: :attr:`J`, :attr:`J_ee`, :attr:`det_J`.
+    """
+
+    def __init__(self, convention: str, joints: tuple[Joint, ...], base: NDArray, tool: NDArray) -> None:
+        n = len(joints)
+        self.convention = convention
+        self.joints = joints
+        self.q: tuple[sp.Symbol, ...] = tuple(sp.symbols(f"q1:{n + 1}", real=True))
+        params: list[sp.Symbol] = []
+        values: list[float] = []
+
+        def length(x: float, name: str) -> sp.Expr:
+            if x == 0.0:
+                return sp.S.Zero
+            params.append(sp.Symbol(name, positive=True) if x > 0 else sp.Symbol(name, negative=True))
+            values.append(x)
+            return params[-1]
+
+        def angle(x: float, name: str) -> sp.Expr:
+            k = round(x / (math.pi / 12))
+            if abs(x - k * math.pi / 12) <= ANGLE_SNAP_TOL:
+                return sp.pi * sp.Rational(k, 12)
+            params.append(sp.Symbol(name, real=True))
+            values.append(x)
+            return params[-1]
+
+        frames = [sp.ImmutableMatrix(4, 4, [_entry(x) for x in base.flat])]
+        for i, (joint, qi) in enumerate(zip(joints, self.q, strict=True), start=1):
+            qs = -qi if joint.flip else qi
+            a = length(joint.a, f"a{i - 1}" if convention == "modified" else f"a{i}")
+            d = length(joint.d, f"d{i}")
+            alpha = angle(joint.alpha, f"alpha{i - 1}" if convention == "modified" else f"alpha{i}")
+            theta = angle(joint.theta, f"theta{i}")
+            if joint.type == "R":
+                theta = theta + qs
+            else:
+                d = d + qs
+            x_part, z_part = _rot_trans(0, alpha, a), _rot_trans(2, theta, d)
+            A = z_part * x_part if convention == "standard" else x_part * z_part
+            frames.append(sp.ImmutableMatrix((frames[-1] * A).applyfunc(_tidy)))
+        tool_m = sp.Matrix(4, 4, [_entry(x) for x in tool.flat])
+        frames.append(sp.ImmutableMatrix((frames[-1] * tool_m).applyfunc(_tidy)))
+        self.params: tuple[sp.Symbol, ...] = tuple(params)
+        self.values: tuple[float, ...] = tuple(values)
+        self.frames: tuple[sp.ImmutableMatrix, ...] = tuple(frames)
+        self.T: sp.ImmutableMatrix = frames[-1]
+        self.R: sp.ImmutableMatrix = sp.ImmutableMatrix(self.T[:3, :3])
+        self.p: sp.ImmutableMatrix = sp.ImmutableMatrix(self.T[:3, 3])
+        self._numeric: dict[str, Callable[..., NDArray[np.float64]]] = {}
+
+    @functools.cached_property
+    def J(self) -> sp.ImmutableMatrix:
+        """Geometric Jacobian (6 x n) in the frame of ``T``: rows ``v`` then ``omega``.
+
+        Joint ``i`` acts along its axis ``z`` through ``o`` (frame ``i - 1`` in the standard convention,
+        frame ``i`` in the modified one): column ``(z x (p - o), z)`` for ``"R"``, ``(z, 0)`` for
+        ``"P"``, negated for a flipped joint.
+        """
+        cols = []
+        for i, joint in enumerate(self.joints):
+            F = self.frames[i if self.convention == "standard" else i + 1]
+            z, o = F[:3, 2], F[:3, 3]
+            col = sp.Matrix.vstack(z.cross(self.p - o), z) if joint.type == "R" else sp.Matrix.vstack(z, sp.zeros(3, 1))
+            cols.append(-col if joint.flip else col)
+        return sp.ImmutableMatrix(sp.Matrix.hstack(*cols).applyfunc(_tidy))
+
+    @functools.cached_property
+    def J_ee(self) -> sp.ImmutableMatrix:
+        """Geometric Jacobian in the end-effector frame, ``blockdiag(R^T, R^T) J``."""
+        Rt = self.R.T
+        return sp.ImmutableMatrix(sp.Matrix.vstack(Rt * self.J[:3, :], Rt * self.J[3:, :]).applyfunc(_tidy))
+
+    @functools.cached_property
+    def det_J(self) -> sp.Expr:
+        """``det`` of the position rows ``J_p = J[:3, :]`` (three joints only).
+
+        ``factor(simplify(det))`` when the expanded determinant has at most :data:`_DET_SIMPLIFY_MAX_TERMS`
+        terms (every arm of the exam, the first three joints of the Puma and the Stanford arm); beyond,
+        ``simplify`` can take minutes, and the determinant is returned as computed (exact, unsimplified).
+        """
+        if len(self.q) != 3:
+            raise ValueError(f"J_p is 3x{len(self.q)}: a determinant needs exactly 3 joints")
+        det = self.J[:3, :].det(method="berkowitz")
+        return sp.factor(sp.simplify(det)) if _expanded_terms(det) <= _DET_SIMPLIFY_MAX_TERMS else det
+
+    def numeric(self, what: Literal["T", "J", "J_ee", "frames", "det_J"]) -> Callable[..., NDArray[np.float64]]:
+        """Batched ``f(q_1, ..., q_n, *values)`` of one expression (compiled on first use)."""
+        if what not in self._numeric:
+            expr = sp.Matrix.vstack(*self.frames) if what == "frames" else getattr(self, what)
+            self._numeric[what] = vectorize(expr, (*self.q, *self.params))
+        return self._numeric[what]
+
+
+@functools.lru_cache(maxsize=64)
+def _expressions(convention: str, joints: tuple[Joint, ...], base: tuple, tool: tuple) -> ChainExpressions:
+    return ChainExpressions(convention, joints, np.reshape(base, (4, 4)), np.reshape(tool, (4, 4)))
+
+
+@dataclass(frozen=True, eq=False)
+class SerialChain:
+    """A serial chain from its DH table, with numeric kinematics vectorised over configurations.
+
+    Parameters
+    ----------
+    name : str
+        Name of the robot.
+    convention : {"standard", "modified"}
+        DH convention of ``joints`` (see the module documentation).
+    joints : sequence of Joint
+        The table, base to tip (at least one row).
+    base, tool : array_like, shape (4, 4)
+        Proper homogeneous transforms (finite, last row ``0 0 0 1``, orthonormal rotation with
+        det +1 within :data:`ROTATION_TOL`); identity by default.
+
+    Examples
+    --------
+    >>> rp = SerialChain("RP", "standard", [Joint("R", alpha=np.pi / 2, theta=np.pi / 2), Joint("P")])
+    >>> rp.symbolic.p.T
+    Matrix([[q2*cos(q1), q2*sin(q1), 0]])
+    >>> rp.J([[0.0, 2.0], [np.pi / 2, 1.0]]).shape
+    (2, 6, 2)
+    """
+
+    name: str
+    convention: Convention
+    joints: tuple[Joint, ...]
+    base: NDArray[np.float64] = field(default_factory=lambda: np.eye(4))
+    tool: NDArray[np.float64] = field(default_factory=lambda: np.eye(4))
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise v.InvalidParameterError("name", f"must be a string, got {self.name!r}")
+        v.choice(self.convention, "convention", ("standard", "modified"))
+        if isinstance(self.joints, Joint | str) or not isinstance(self.joints, Sequence):
+            raise v.InvalidParameterError("joints", f"must be a sequence of Joint, got {self.joints!r}")
+        if not self.joints:
+            raise v.InvalidParameterError("joints", "needs at least one joint")
+        for i, joint in enumerate(self.joints, start=1):
+            if not isinstance(joint, Joint):
+                raise v.InvalidParameterError(f"joints[{i}]", f"must be a Joint, got {joint!r}")
+        object.__setattr__(self, "joints", tuple(self.joints))
+        object.__setattr__(self, "base", _transform(self.base, "base"))
+        object.__setattr__(self, "tool", _transform(self.tool, "tool"))
+
+    def _key(self) -> tuple[str, tuple[Joint, ...], tuple[float, ...], tuple[float, ...]]:
+        return (self.convention, self.joints, tuple(self.base.flat), tuple(self.tool.flat))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, SerialChain):
+            return NotImplemented
+        return self.name == other.name and self._key() == other._key()
+
+    def __hash__(self) -> int:
+        return hash((self.name, self._key()))
+
+    @property
+    def n(self) -> int:
+        """Number of joints."""
+        return len(self.joints)
+
+    @property
+    def joint_types(self) -> str:
+        """One letter per joint, e.g. ``"RRPRRR"``."""
+        return "".join(j.type for j in self.joints)
+
+    @property
+    def symbolic(self) -> ChainExpressions:
+        """The symbolic kinematics, built on first use and shared by equal chains."""
+        return _expressions(*self._key())
+
+    @property
+    def position_jacobian_is_square(self) -> bool:
+        """``True`` for three joints: ``J_p`` is 3x3 and :meth:`det_J` exists."""
+        return self.n == 3
+
+    def _eval(self, what: Literal["T", "J", "J_ee", "frames", "det_J"], q: ArrayLike) -> NDArray[np.float64]:
+        qa = v.batch(q, "q", self.n)
+        sym = self.symbolic
+        out = sym.numeric(what)(*(qa[..., i] for i in range(self.n)), *sym.values)
+        # vectorize gives a 6x1 Jacobian (one joint) as a column, (..., 6): restore (..., 6, 1)
+        return out.reshape(*qa.shape[:-1], 6, self.n) if what in ("J", "J_ee") else out
+
+    def T(self, q: ArrayLike) -> NDArray[np.float64]:
+        """End-effector pose ``base A_1 ... A_n tool``, shape ``(..., 4, 4)``."""
+        return self._eval("T", q)
+
+    def R(self, q: ArrayLike) -> NDArray[np.float64]:
+        """End-effector rotation, shape ``(..., 3, 3)``."""
+        return self.T(q)[..., :3, :3]
+
+    def p(self, q: ArrayLike) -> NDArray[np.float64]:
+        """End-effector position (m), shape ``(..., 3)``."""
+        return self.T(q)[..., :3, 3]
+
+    def J(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Geometric Jacobian in the frame of ``T``, rows ``(v, omega)``, shape ``(..., 6, n)``."""
+        return self._eval("J", q)
+
+    def J_ee(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Geometric Jacobian in the end-effector frame, ``blockdiag(R^T, R^T) J``, shape ``(..., 6, n)``."""
+        return self._eval("J_ee", q)
+
+    def frames(self, q: ArrayLike) -> NDArray[np.float64]:
+        """The base, frames 1 to n and the tool frame, shape ``(..., n + 2, 4, 4)`` (for drawing the DH frames).
+
+        Examples
+        --------
+        >>> arm = SerialChain("2R", "standard", [Joint("R", a=1.0), Joint("R", a=1.0)])
+        >>> (arm.frames([0.0, np.pi / 2])[:, :3, 3].round(12) + 0.0).tolist()
+        [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [1.0, 1.0, 0.0]]
+        """
+        out = self._eval("frames", q)
+        return out.reshape(*out.shape[:-2], self.n + 2, 4, 4)
+
+    def det_J(self, q: ArrayLike) -> NDArray[np.float64]:
+        """``det J_p(q)`` from the factored :attr:`ChainExpressions.det_J`, shape ``(...)`` (three joints only)."""
+        if not self.position_jacobian_is_square:
+            raise ValueError(f"{self.name}: J_p is 3x{self.n}, it has no determinant (use is_singular)")
+        return self._eval("det_J", q)
+
+    def is_singular(self, q: ArrayLike, tol: float = SINGULAR_TOL) -> NDArray[np.bool_]:
+        """Whether the position Jacobian ``J_p = J[:3, :]`` loses rank at ``q``, shape ``(...)``.
+
+        A test free of units: a revolute column is as long as the tip's distance from the joint's axis, so
+        all revolute columns are divided by one common length, the largest distance from the tip to a
+        revolute joint's origin (prismatic columns are unit vectors already).  Then for three joints
+        ``|det| <= tol``, otherwise the smallest singular value is at most ``tol`` times the largest.
+        Dividing each column by its *own* norm (``|det J_p| <= tol * product of column norms``) would be
+        scale-free too, but blind to a column that vanishes: the tip on the axis of joint 1, the shoulder
+        singularity of the anthropomorphic arm, where rounding leaves a 1e-16 column of a fixed direction.
+
+        Examples
+        --------
+        >>> arm = SerialChain("2R", "standard", [Joint("R", a=1.0), Joint("R", a=1.0)])
+        >>> arm.is_singular([[0.3, 0.0], [0.3, 1.0]]).tolist()
+        [True, False]
+        """
+        tol = v.in_open_interval(tol, "tol", 0.0, 1.0)
+        Jp, F = self.J(q)[..., :3, :], self.frames(q)
+        on_axis = F[..., :-2, :3, 3] if self.convention == "standard" else F[..., 1:-1, :3, 3]  # a point of each axis
+        revolute = np.array([j.type == "R" for j in self.joints])
+        dist = np.linalg.norm(F[..., -1:, :3, 3] - on_axis, axis=-1)
+        scale = np.where(revolute, np.max(np.where(revolute, dist, 0.0), axis=-1, keepdims=True), 1.0)
+        unit = np.divide(Jp, scale[..., None, :], out=np.zeros_like(Jp), where=scale[..., None, :] > 0)
+        if self.n == 3:
+            return np.abs(np.linalg.det(unit)) <= tol
+        s = np.linalg.svd(unit, compute_uv=False)
+        return s[..., -1] <= tol * s[..., 0]

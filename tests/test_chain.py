@@ -1,0 +1,296 @@
+"""Serial chains: Jacobians against finite differences of T(q), conventions, flips, base and tool, the exam's arms."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from robotics_i._validate import InvalidParameterError
+from robotics_i.armfile import load_arm
+from robotics_i.chain import SINGULAR_TOL, Joint, SerialChain
+from robotics_i.kinematics import anthropomorphic_3r, anthropomorphic_arm, planar_2r_arm, planar_rp_arm
+
+ARMS = Path(__file__).resolve().parent.parent / "arms"
+FD_STEP = 1e-6  # central-difference step in q
+FD_TOL = 1e-7  # central differences are O(h^2) + O(eps / h) accurate: ~1e-10 here
+TOL = 1e-12  # the same quantity computed two ways (lengths and q of order 1)
+CHAIN_EXAMPLES = settings(max_examples=20)  # each example builds and compiles a new chain (~1 s)
+
+angles = st.one_of(st.sampled_from([0.0, np.pi / 2, -np.pi / 2, np.pi]), st.floats(-np.pi, np.pi))
+lengths = st.one_of(st.just(0.0), st.floats(-1.0, 1.0, allow_subnormal=False))
+CONVENTIONS = st.sampled_from(["standard", "modified"])
+joints = st.builds(
+    Joint, type=st.sampled_from("RP"), a=lengths, alpha=angles, d=lengths, theta=angles, flip=st.booleans()
+)
+
+
+def rot_x(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def rot_z(t):
+    c, s = np.cos(t), np.sin(t)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def trans(x, y, z):
+    T = np.eye(4)
+    T[:3, 3] = x, y, z
+    return T
+
+
+@st.composite
+def transforms(draw):
+    """A proper rigid transform: Rz Rx Rz Euler angles and a translation."""
+    a, b, c = (draw(st.floats(-np.pi, np.pi)) for _ in range(3))
+    x, y, z = (draw(st.floats(-1.0, 1.0)) for _ in range(3))
+    return trans(x, y, z) @ rot_z(a) @ rot_x(b) @ rot_z(c)
+
+
+@st.composite
+def chains(draw, convention=CONVENTIONS, ends=True):
+    """1 to 4 random joints, with a random base and tool unless ``ends`` is false."""
+    rows = draw(st.lists(joints, min_size=1, max_size=4))
+    base = draw(transforms()) if ends and draw(st.booleans()) else np.eye(4)
+    tool = draw(transforms()) if ends and draw(st.booleans()) else np.eye(4)
+    return SerialChain("random", draw(convention), rows, base, tool)
+
+
+def configurations(n):
+    return st.lists(st.floats(-np.pi, np.pi), min_size=n, max_size=n).map(np.array)
+
+
+def vee(W):
+    """The vector of the skew-symmetric part of W."""
+    S = (W - W.T) / 2
+    return np.array([S[2, 1], S[0, 2], S[1, 0]])
+
+
+@CHAIN_EXAMPLES
+@given(chain=chains(), data=st.data())
+def test_jacobian_times_qdot_is_the_finite_difference_twist_of_T(chain, data):
+    q = data.draw(configurations(chain.n))
+    qdot = data.draw(configurations(chain.n))
+    Tp, Tm = chain.T(q + FD_STEP * qdot), chain.T(q - FD_STEP * qdot)
+    R = chain.R(q)
+    v = (Tp[:3, 3] - Tm[:3, 3]) / (2 * FD_STEP)
+    Rdot = (Tp[:3, :3] - Tm[:3, :3]) / (2 * FD_STEP)
+    twist = chain.J(q) @ qdot
+    assert np.allclose(twist[:3], v, atol=FD_TOL)
+    assert np.allclose(twist[3:], vee(Rdot @ R.T), atol=FD_TOL)  # omega in the base frame
+    twist_ee = chain.J_ee(q) @ qdot
+    assert np.allclose(twist_ee[:3], R.T @ v, atol=FD_TOL)
+    assert np.allclose(twist_ee[3:], vee(R.T @ Rdot), atol=FD_TOL)  # omega in the end-effector frame
+
+
+@CHAIN_EXAMPLES
+@given(chain=chains(), data=st.data())
+def test_pose_is_a_proper_rigid_transform(chain, data):
+    T = chain.T(data.draw(configurations(chain.n)))
+    R = T[:3, :3]
+    assert np.allclose(R.T @ R, np.eye(3), atol=TOL)
+    assert np.linalg.det(R) == pytest.approx(1.0, abs=TOL)
+    assert np.array_equal(T[3], [0.0, 0.0, 0.0, 1.0])  # exact constants of the symbolic matrix, no arithmetic
+
+
+def test_batched_evaluation_matches_one_by_one():
+    chain = load_arm(ARMS / "stanford.toml")
+    Q = np.random.default_rng(3).uniform(-2, 2, size=(4, 5, 6))
+    T, J, Je, F = chain.T(Q), chain.J(Q), chain.J_ee(Q), chain.frames(Q)
+    assert T.shape == (4, 5, 4, 4) and J.shape == Je.shape == (4, 5, 6, 6) and F.shape == (4, 5, 8, 4, 4)
+    assert chain.R(Q).shape == (4, 5, 3, 3) and chain.p(Q).shape == (4, 5, 3)
+    for i, j in [(0, 0), (2, 3), (3, 4)]:
+        assert np.allclose(T[i, j], chain.T(Q[i, j]), atol=TOL)
+        assert np.allclose(J[i, j], chain.J(Q[i, j]), atol=TOL)
+        assert np.allclose(Je[i, j], chain.J_ee(Q[i, j]), atol=TOL)
+        assert np.allclose(F[i, j], chain.frames(Q[i, j]), atol=TOL)
+
+
+def as_modified(chain):
+    """The same arm written in the modified convention: row i takes alpha, a of standard row i - 1, and the last
+    row's ``Tx(a_n) Rx(alpha_n)`` moves into the tool."""
+    rows, a, alpha = [], 0.0, 0.0
+    for j in chain.joints:
+        rows.append(Joint(j.type, a=a, alpha=alpha, d=j.d, theta=j.theta, flip=j.flip))
+        a, alpha = j.a, j.alpha
+    return SerialChain(chain.name, "modified", rows, chain.base, trans(a, 0, 0) @ rot_x(alpha) @ chain.tool)
+
+
+@CHAIN_EXAMPLES
+@given(chain=chains(convention=st.just("standard")), data=st.data())
+def test_standard_and_modified_tables_of_one_arm_agree(chain, data):
+    other = as_modified(chain)
+    Q = data.draw(st.lists(configurations(chain.n), min_size=3, max_size=3).map(np.array))
+    assert np.allclose(chain.T(Q), other.T(Q), atol=TOL)
+    assert np.allclose(chain.J(Q), other.J(Q), atol=TOL)
+    assert np.allclose(chain.J_ee(Q), other.J_ee(Q), atol=TOL)
+
+
+def test_the_anthropomorphic_arm_files_in_both_conventions_agree():
+    std, mod = load_arm(ARMS / "anthropomorphic_3r.toml"), load_arm(ARMS / "anthropomorphic_3r_modified.toml")
+    assert (std.convention, mod.convention) == ("standard", "modified")
+    Q = np.random.default_rng(5).uniform(-np.pi, np.pi, size=(50, 3))
+    assert np.allclose(std.T(Q), mod.T(Q), atol=TOL)
+    assert np.allclose(std.J(Q), mod.J(Q), atol=TOL)
+
+
+@CHAIN_EXAMPLES
+@given(chain=chains(), data=st.data())
+def test_a_flipped_joint_is_the_joint_driven_by_minus_q(chain, data):
+    k = data.draw(st.integers(0, chain.n - 1))
+    rows = list(chain.joints)
+    j = rows[k]
+    rows[k] = Joint(j.type, a=j.a, alpha=j.alpha, d=j.d, theta=j.theta, flip=not j.flip)
+    flipped = SerialChain("flipped", chain.convention, rows, chain.base, chain.tool)
+    q = data.draw(configurations(chain.n))
+    q_minus = q.copy()
+    q_minus[k] = -q[k]
+    assert np.allclose(flipped.T(q), chain.T(q_minus), atol=TOL)
+    J, Jf = chain.J(q_minus), flipped.J(q)
+    assert np.allclose(Jf[:, k], -J[:, k], atol=TOL)
+    assert np.allclose(np.delete(Jf, k, axis=1), np.delete(J, k, axis=1), atol=TOL)
+
+
+@settings(max_examples=10)  # three chains per example
+@given(chain=chains(ends=False), base=transforms(), tool=transforms(), data=st.data())
+def test_base_and_tool_compose(chain, base, tool, data):
+    q = data.draw(configurations(chain.n))
+    with_base = SerialChain("b", chain.convention, chain.joints, base=base)
+    both = SerialChain("bt", chain.convention, chain.joints, base=base, tool=tool)
+    assert np.allclose(both.T(q), base @ chain.T(q) @ tool, atol=TOL)
+    Rb = np.kron(np.eye(2), base[:3, :3])
+    assert np.allclose(with_base.J(q), Rb @ chain.J(q), atol=TOL)  # the base only turns the Jacobian
+    assert np.allclose(with_base.J_ee(q), chain.J_ee(q), atol=TOL)  # ... and leaves it unchanged in the EE frame
+    F = both.frames(q)
+    assert np.allclose(F[0], base, atol=TOL) and np.allclose(F[-1], both.T(q), atol=TOL)
+    assert np.allclose(F[1:-1], base @ chain.frames(q)[1:-1], atol=TOL)
+
+
+def test_prismatic_joint_slides_along_its_axis_and_revolute_offsets_add():
+    chain = SerialChain("RP", "standard", [Joint("R", theta=0.4, a=0.3), Joint("P", theta=0.2, d=0.5)])
+    for q in np.random.default_rng(9).uniform(-2, 2, size=(20, 2)):
+        c, s = np.cos(q[0] + 0.4), np.sin(q[0] + 0.4)
+        assert np.allclose(chain.p(q), [0.3 * c, 0.3 * s, q[1] + 0.5], atol=TOL)
+
+
+def test_exact_angles_give_exact_zeros_and_other_constants_become_symbols():
+    chain = SerialChain("x", "standard", [Joint("R", alpha=-np.pi / 2, d=0.4)])
+    d1 = sp.Symbol("d1", positive=True)
+    assert chain.symbolic.T[2, :] == sp.Matrix([[0, -1, 0, d1]])  # sin, cos(-pi/2) exactly -1 and 0
+    assert chain.symbolic.params == (d1,) and chain.symbolic.values == (0.4,)
+    tilted = SerialChain("y", "standard", [Joint("R", alpha=np.radians(15))])
+    assert tilted.symbolic.T[2, 2] == sp.sqrt(6) / 4 + sp.sqrt(2) / 4  # cos(pi/12), exact
+    odd = SerialChain("z", "modified", [Joint("P", alpha=0.3, theta=-0.2, a=-0.5)])
+    alpha0, theta1, a0 = (
+        sp.Symbol("alpha0", real=True),
+        sp.Symbol("theta1", real=True),
+        sp.Symbol("a0", negative=True),
+    )
+    assert odd.symbolic.params == (a0, alpha0, theta1) and odd.symbolic.values == (-0.5, 0.3, -0.2)
+    assert not any(m.atoms(sp.Float) for m in (chain.symbolic.T, tilted.symbolic.T, odd.symbolic.T))
+
+
+# --- the exam's arms, against the package's own models
+
+
+def test_planar_2r_file_matches_planar_2r_arm():
+    chain, arm = load_arm(ARMS / "planar_2r.toml"), planar_2r_arm(0.1492, 0.1905)
+    Q = np.random.default_rng(11).uniform(-np.pi, np.pi, size=(200, 2))
+    P, J = chain.p(Q), chain.J(Q)
+    assert np.allclose(P[:, :2], arm.p(Q), atol=TOL) and np.allclose(P[:, 2], 0.0, atol=0.0)
+    assert np.allclose(J[:, :2, :], arm.J(Q), atol=TOL)
+    assert np.allclose(J[:, 3:, :], [[0, 0], [0, 0], [1, 1]], atol=0.0)  # both axes are z
+
+
+def test_anthropomorphic_file_matches_anthropomorphic_arm():
+    chain, arm = load_arm(ARMS / "anthropomorphic_3r.toml"), anthropomorphic_arm(1.5, 1.0)
+    Q = np.random.default_rng(12).uniform(-np.pi, np.pi, size=(200, 3))
+    assert np.allclose(chain.p(Q), arm.p(Q), atol=TOL)
+    assert np.allclose(chain.J(Q)[:, :3, :], arm.J(Q), atol=TOL)
+    assert np.allclose(chain.det_J(Q), arm.det_J(Q), atol=TOL)
+    d1 = sp.Symbol("d1", real=True)
+    assert sp.simplify(chain.symbolic.det_J - anthropomorphic_3r().det_J.subs(d1, 0)) == 0
+
+
+def test_planar_rp_file_is_the_polar_robot():
+    chain, arm = load_arm(ARMS / "planar_rp.toml"), planar_rp_arm()
+    q1, q2 = chain.symbolic.q
+    assert chain.symbolic.p == sp.Matrix([q2 * sp.cos(q1), q2 * sp.sin(q1), 0])
+    Q = np.column_stack([np.random.default_rng(13).uniform(-np.pi, np.pi, 100), np.linspace(-2, 2, 100)])
+    assert np.allclose(chain.p(Q), np.column_stack([Q[:, 1] * np.cos(Q[:, 0]), Q[:, 1] * np.sin(Q[:, 0]), 0 * Q[:, 0]]))
+    assert np.allclose(chain.J(Q)[:, :2, :], arm.J(Q), atol=TOL)
+
+
+# --- singularities
+
+
+def test_is_singular_on_the_anthropomorphic_arm_is_scale_free():
+    for scale in (1.0, 1e-3, 1e3):
+        chain = SerialChain(
+            "3R", "standard", [Joint("R", alpha=np.pi / 2), Joint("R", a=1.5 * scale), Joint("R", a=scale)]
+        )
+        q = np.array([[0.3, 0.4, 0.0], [0.3, 0.4, np.pi], [0.3, 0.4, np.pi / 2], [0.3, 0.4, 1e-12], [0.3, 0.4, 1e-6]])
+        assert chain.is_singular(q).tolist() == [True, True, False, True, False]
+        # the shoulder singularity, the tip on the axis of joint 1 (a2 cos q2 + a3 cos(q2 + q3) = 0), elbow bent:
+        # rounding leaves column 1 about 1e-16 long, pointing along (-sin q1, cos q1, 0)
+        q_shoulder = [0.1, np.arctan(1.5), np.pi / 2]
+        assert abs(np.linalg.norm(chain.J(q_shoulder)[:3, 0])) < 1e-15 * scale
+        assert chain.is_singular(q_shoulder) and not chain.is_singular([0.1, np.arctan(1.5) - 0.01, np.pi / 2])
+    assert chain.position_jacobian_is_square
+
+
+def test_is_singular_for_other_than_three_joints():
+    arm2 = load_arm(ARMS / "planar_2r.toml")
+    assert arm2.is_singular([[0.2, 0.0], [0.2, np.pi], [0.2, 1.0]]).tolist() == [True, True, False]
+    along_z = SerialChain("PPPP", "standard", [Joint("P")] * 4)
+    assert along_z.is_singular(np.zeros(4))
+    cartesian = SerialChain("PPPP", "standard", [Joint("P", alpha=-np.pi / 2, theta=np.pi / 2)] * 3 + [Joint("P")])
+    assert not cartesian.is_singular(np.zeros(4))
+    assert not arm2.position_jacobian_is_square
+    with pytest.raises(ValueError, match="no determinant"):
+        arm2.det_J([0.0, 1.0])
+    assert SINGULAR_TOL < 1e-6
+
+
+# --- input checks
+
+
+@pytest.mark.parametrize(
+    "make, parameter",
+    [
+        (lambda: Joint("X"), "type"),
+        (lambda: Joint("R", a=float("nan")), "a"),
+        (lambda: Joint("P", d=float("inf")), "d"),
+        (lambda: Joint("R", alpha="x"), "alpha"),
+        (lambda: Joint("R", flip=1), "flip"),
+        (lambda: SerialChain("x", "craig", [Joint("R")]), "convention"),
+        (lambda: SerialChain("x", "standard", []), "joints"),
+        (lambda: SerialChain("x", "standard", [Joint("R"), "R"]), "joints[2]"),
+        (lambda: SerialChain(3, "standard", [Joint("R")]), "name"),
+        (lambda: SerialChain("x", "standard", [Joint("R")], base=np.eye(3)), "base"),
+        (lambda: SerialChain("x", "standard", [Joint("R")], base=np.diag([1, 1, -1, 1.0])), "base"),
+        (lambda: SerialChain("x", "standard", [Joint("R")], base=2 * np.eye(4)), "base"),
+        (lambda: SerialChain("x", "standard", [Joint("R")], tool=np.diag([1, 1.001, 1, 1])), "tool"),
+        (lambda: SerialChain("x", "standard", [Joint("R")], tool=np.full((4, 4), np.nan)), "tool"),
+        (lambda: SerialChain("x", "standard", [Joint("R")]).T([0.0, 1.0]), "q"),
+        (lambda: SerialChain("x", "standard", [Joint("R")]).J([np.nan]), "q"),
+        (lambda: SerialChain("x", "standard", [Joint("R")] * 3).is_singular([0, 0, 0], tol=0), "tol"),
+    ],
+)
+def test_bad_input_names_the_parameter(make, parameter):
+    with pytest.raises(InvalidParameterError) as info:
+        make()
+    assert info.value.parameter == parameter
+    assert str(info.value).startswith(f"{parameter}: ") and "\n" not in str(info.value)
+
+
+def test_equal_chains_share_their_symbolic_kinematics():
+    a = load_arm(ARMS / "stanford.toml")
+    b = load_arm(ARMS / "stanford.toml")
+    assert a == b and hash(a) == hash(b) and a.symbolic is b.symbolic
+    c = SerialChain("other name", a.convention, a.joints)
+    assert c != a and c.symbolic is a.symbolic
