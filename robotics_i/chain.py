@@ -27,7 +27,7 @@ How constants enter the formulas, so that they read as in a textbook:
   ``cos(-pi/2)`` is exactly 0 (never ``nsimplify``); any other angle becomes a symbol too, ``alpha1``
   or ``theta1``, for the same reasons and because sympy builds products of Floats about twice as
   slowly;
-* base and tool entries within :data:`ANGLE_SNAP_TOL` of an integer become that integer, others
+* base and tool entries within :data:`ENTRY_SNAP_TOL` of an integer become that integer, others
   stay sympy Floats.
 
 Examples
@@ -59,6 +59,7 @@ from ._lambdify import vectorize
 
 __all__ = [
     "ANGLE_SNAP_TOL",
+    "ENTRY_SNAP_TOL",
     "ROTATION_TOL",
     "SINGULAR_TOL",
     "ChainExpressions",
@@ -66,9 +67,11 @@ __all__ = [
     "SerialChain",
 ]
 
-#: A DH angle (rad) this close to a multiple of pi/12 is taken as that exact multiple; a base or tool
-#: entry this close to an integer as that integer.
+#: A DH angle (rad) this close to a multiple of pi/12 is taken as that exact multiple.
 ANGLE_SNAP_TOL = 1e-12
+#: A base or tool entry this close to an integer is taken as that integer (rounding noise such as
+#: ``cos(pi/2) = 6e-17``; a deliberate 1e-12 is kept).
+ENTRY_SNAP_TOL = 1e-15
 #: Largest ``|R^T R - I|`` entry accepted for the rotation part of ``base`` and ``tool``.
 ROTATION_TOL = 1e-9
 #: Default tolerance of :meth:`SerialChain.is_singular` (a ratio, free of units).
@@ -146,7 +149,7 @@ def _transform(value: ArrayLike, name: str) -> NDArray[np.float64]:
 
 def _entry(x: float) -> sp.Expr:
     k = round(x)
-    return sp.Integer(k) if abs(x - k) <= ANGLE_SNAP_TOL else sp.Float(x)
+    return sp.Integer(k) if abs(x - k) <= ENTRY_SNAP_TOL else sp.Float(x)
 
 
 def _expanded_terms(e: sp.Expr) -> int:

@@ -156,6 +156,11 @@ BAD = {
         "base[2][4]",
         '<string>: base[2][4]: must be a number, got "x"',
     ),
+    "base entry infinite": (
+        HEAD + "base = [[1, 0, 0, inf], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n" + R_JOINT,
+        "base[1][4]",
+        "<string>: base[1][4]: must be finite, got inf",
+    ),
     "base last row": (
         HEAD + "base = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 1, 1]]\n" + R_JOINT,
         "base",

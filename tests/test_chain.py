@@ -16,7 +16,7 @@ from robotics_i.kinematics import anthropomorphic_3r, anthropomorphic_arm, plana
 ARMS = Path(__file__).resolve().parent.parent / "arms"
 FD_STEP = 1e-6  # central-difference step in q
 FD_TOL = 1e-7  # central differences are O(h^2) + O(eps / h) accurate: ~1e-10 here
-TOL = 1e-12  # the same quantity computed two ways (lengths and q of order 1)
+TOL = 1e-11  # the same quantity computed two ways: rounding, plus ANGLE_SNAP_TOL (1e-12 rad) times lengths of ~1 m
 CHAIN_EXAMPLES = settings(max_examples=20)  # each example builds and compiles a new chain (~1 s)
 
 angles = st.one_of(st.sampled_from([0.0, np.pi / 2, -np.pi / 2, np.pi]), st.floats(-np.pi, np.pi))
@@ -68,6 +68,33 @@ def vee(W):
     """The vector of the skew-symmetric part of W."""
     S = (W - W.T) / 2
     return np.array([S[2, 1], S[0, 2], S[1, 0]])
+
+
+def numpy_pose(chain, q):
+    """``base A_1 ... A_n tool`` as a plain product of float matrices, straight from the convention's definition."""
+    T = chain.base.copy()
+    for j, qi in zip(chain.joints, q, strict=True):
+        qi = -qi if j.flip else qi
+        theta, d = (j.theta + qi, j.d) if j.type == "R" else (j.theta, j.d + qi)
+        if chain.convention == "standard":
+            T = T @ rot_z(theta) @ trans(0, 0, d) @ trans(j.a, 0, 0) @ rot_x(j.alpha)
+        else:
+            T = T @ rot_x(j.alpha) @ trans(j.a, 0, 0) @ rot_z(theta) @ trans(0, 0, d)
+    return T @ chain.tool
+
+
+@CHAIN_EXAMPLES
+@given(chain=chains(), data=st.data())
+def test_pose_is_the_product_of_the_dh_matrices(chain, data):
+    q = data.draw(configurations(chain.n))
+    assert np.allclose(chain.T(q), numpy_pose(chain, q), rtol=0.0, atol=TOL)
+
+
+def test_angles_near_but_not_at_a_multiple_of_pi_over_12_are_kept():
+    for alpha in (np.pi / 2 + 1e-9, np.pi / 3 - 1e-10, 1e-11):
+        chain = SerialChain("x", "standard", [Joint("R", alpha=alpha, a=0.4), Joint("P", theta=alpha)])
+        for q in np.random.default_rng(4).uniform(-2, 2, size=(10, 2)):
+            assert np.allclose(chain.T(q), numpy_pose(chain, q), rtol=0.0, atol=TOL)
 
 
 @CHAIN_EXAMPLES
@@ -236,10 +263,12 @@ def test_is_singular_on_the_anthropomorphic_arm_is_scale_free():
         q = np.array([[0.3, 0.4, 0.0], [0.3, 0.4, np.pi], [0.3, 0.4, np.pi / 2], [0.3, 0.4, 1e-12], [0.3, 0.4, 1e-6]])
         assert chain.is_singular(q).tolist() == [True, True, False, True, False]
         # the shoulder singularity, the tip on the axis of joint 1 (a2 cos q2 + a3 cos(q2 + q3) = 0), elbow bent:
-        # rounding leaves column 1 about 1e-16 long, pointing along (-sin q1, cos q1, 0)
-        q_shoulder = [0.1, np.arctan(1.5), np.pi / 2]
-        assert abs(np.linalg.norm(chain.J(q_shoulder)[:3, 0])) < 1e-15 * scale
-        assert chain.is_singular(q_shoulder) and not chain.is_singular([0.1, np.arctan(1.5) - 0.01, np.pi / 2])
+        # rounding leaves column 1 about 1e-16 long, pointing along (-sin q1, cos q1, 0), and |det J_p| divided by
+        # the product of the column norms is 0.57 there
+        q_shoulder = [0.1, np.arctan2(1.5 + np.cos(1.0), np.sin(1.0)), 1.0]
+        assert 0.0 < np.linalg.norm(chain.J(q_shoulder)[:3, 0]) < 1e-15 * scale
+        assert chain.is_singular(q_shoulder)
+        assert not chain.is_singular([0.1, q_shoulder[1] - 0.01, 1.0])
     assert chain.position_jacobian_is_square
 
 
