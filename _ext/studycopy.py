@@ -157,7 +157,8 @@ class _Converter:
 
     def code(self, cell: Any) -> Any:
         tags = set(cell.metadata.get("tags", []))
-        cell.outputs = [o for o in cell.get("outputs", []) if not any(k.startswith(GLUE_PREFIX) for k in o.get("data", {}))]
+        glued = [o for o in cell.get("outputs", []) if any(k.startswith(GLUE_PREFIX) for k in o.get("data", {}))]
+        cell.outputs = [o for o in cell.get("outputs", []) if o not in glued]
         if "remove-output" in tags:  # the explorers: their controls need a running kernel
             cell.outputs = []
             cell.execution_count = None

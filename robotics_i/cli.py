@@ -1,4 +1,4 @@
-"""Command line: ``robotics-i solve ex1|ex2|ex3 [options] [--json]``, ``robotics-i check`` and ``robotics-i variant``.
+"""Command line: ``robotics-i solve ex1|ex2|ex3 [options] [--json]``, ``check``, ``variant`` and ``sheet``.
 
 Every option defaults to the exam's datum.  Lengths are in m, angles in degrees on the command line
 (reduced to one turn exactly, then converted to radians once, here), and the JSON output is in SI units
@@ -16,6 +16,7 @@ import json
 import math
 import sys
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any, NoReturn
 
 from .exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
@@ -207,7 +208,22 @@ def _parser() -> _Parser:
     var.add_argument("exercise", choices=("ex1", "ex2", "ex3"))
     var.add_argument("--seed", type=_seed, default=0, metavar="N", help="variant number, an integer >= 0")
     var.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+
+    sh = sub.add_parser("sheet", help="an exam sheet and its key (PDF, HTML, Markdown) of one variant")
+    sh.add_argument("--seed", type=_seed, default=0, metavar="N", help="variant number, an integer >= 0")
+    sh.add_argument("--exercises", type=_exercise_list, default=["ex1", "ex2", "ex3"], metavar="LIST",
+                    help="comma-separated exercises, from ex1, ex2, ex3 (default: all three)")  # fmt: skip
+    sh.add_argument("--out", type=Path, required=True, metavar="DIR", help="folder to write exam.* and key.* into")
+    sh.add_argument("--no-pdf", action="store_true", help="only the HTML and Markdown files (no Chromium needed)")
     return p
+
+
+def _exercise_list(text: str) -> list[str]:
+    names = [t.strip() for t in text.split(",") if t.strip()]
+    bad = [n for n in names if n not in ("ex1", "ex2", "ex3")]
+    if not names or bad:
+        raise argparse.ArgumentTypeError(f"must be a comma-separated list of ex1, ex2, ex3, got {text!r}")
+    return names
 
 
 def data_dict(data: Ex1Data | Ex2Data | Ex3Data) -> dict[str, Any]:
@@ -290,6 +306,22 @@ def _variant(args: argparse.Namespace) -> int:
     return 0
 
 
+def _sheet(args: argparse.Namespace) -> int:
+    from .paper import PaperError
+    from .sheet import make_sheet
+
+    try:
+        written = make_sheet(args.seed, args.exercises, args.out, pdf=not args.no_pdf)
+    except PaperError as exc:
+        sys.stderr.write(f"robotics-i: error: {exc} (or use --no-pdf)\n")
+        return 2
+    except OSError as exc:
+        sys.stderr.write(f"robotics-i: error: argument --out: {exc.strerror}: {exc.filename}\n")
+        return 2
+    print("\n".join(str(p) for p in written.values()))
+    return 0
+
+
 def _check() -> int:
     from .check import check_all
 
@@ -317,6 +349,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _check()
     if args.command == "variant":
         return _variant(args)
+    if args.command == "sheet":
+        return _sheet(args)
     try:
         out = _render(args.exercise, _solved(args.exercise, _data(args)), args.json)
     except SingularConfigurationError as exc:
