@@ -23,11 +23,11 @@ How constants enter the formulas, so that they read as in a textbook:
   Craig's ``a_{i-1}``), whose value is passed in numerically at evaluation: ``simplify`` and
   ``factor`` then work on exact expressions (with floats, ``factor`` gives float-coefficient noise),
   and a printed ``det J`` names the lengths it depends on;
-* a DH angle within :data:`ANGLE_SNAP_TOL` of a multiple of pi/12 becomes that exact multiple, so
+* a DH angle within :data:`~robotics_i.tolerances.ANGLE_SNAP_TOL` of a multiple of pi/12 becomes that exact multiple, so
   ``cos(-pi/2)`` is exactly 0 (never ``nsimplify``); any other angle becomes a symbol too, ``alpha1``
   or ``theta1``, for the same reasons and because sympy builds products of Floats about twice as
   slowly;
-* base and tool entries within :data:`ENTRY_SNAP_TOL` of an integer become that integer, others
+* base and tool entries within :data:`~robotics_i.tolerances.ENTRY_SNAP_TOL` of an integer become that integer, others
   stay sympy Floats.
 
 Examples
@@ -56,6 +56,8 @@ from sympy.simplify.fu import TR5, TR10i
 
 from . import _validate as v
 from ._lambdify import vectorize
+from .kinematics import Arm, KinematicModel
+from .tolerances import ANGLE_SNAP_TOL, ENTRY_SNAP_TOL, MAGNITUDE, ROTATION_TOL, SINGULAR_REL
 
 __all__ = [
     "ANGLE_SNAP_TOL",
@@ -63,19 +65,14 @@ __all__ = [
     "ROTATION_TOL",
     "SINGULAR_TOL",
     "ChainExpressions",
+    "ChainState",
     "Joint",
     "SerialChain",
+    "dh_link",
 ]
 
-#: A DH angle (rad) this close to a multiple of pi/12 is taken as that exact multiple.
-ANGLE_SNAP_TOL = 1e-12
-#: A base or tool entry this close to an integer is taken as that integer (rounding noise such as
-#: ``cos(pi/2) = 6e-17``; a deliberate 1e-12 is kept).
-ENTRY_SNAP_TOL = 1e-15
-#: Largest ``|R^T R - I|`` entry accepted for the rotation part of ``base`` and ``tool``.
-ROTATION_TOL = 1e-9
-#: Default tolerance of :meth:`SerialChain.is_singular` (a ratio, free of units).
-SINGULAR_TOL = 1e-9
+#: Default tolerance of :meth:`SerialChain.is_singular`: the package's :data:`~robotics_i.tolerances.SINGULAR_REL`.
+SINGULAR_TOL = SINGULAR_REL
 # Entries of the symbolic matrices are tidied only up to this many expanded terms (a cost bound).
 _TIDY_MAX_TERMS = 8
 # ``det J_p`` is simplified and factored only up to this many expanded terms (simplify is slow beyond).
@@ -184,6 +181,22 @@ def _rot_trans(axis: int, angle: sp.Expr, shift: sp.Expr) -> sp.Matrix:
     return sp.Matrix([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, shift], [0, 0, 0, 1]])
 
 
+def dh_link(convention: str, alpha: object, a: object, d: object, theta: object) -> sp.Matrix:
+    """The homogeneous transform of one DH row, the package's one DH formula.
+
+    ``"standard"``: ``Rz(theta) Tz(d) Tx(a) Rx(alpha)``; ``"modified"``: ``Rx(alpha) Tx(a) Rz(theta) Tz(d)``.
+
+    Examples
+    --------
+    >>> q = sp.Symbol("q")
+    >>> dh_link("standard", 0, 1, 0, q)[:2, 3].T
+    Matrix([[cos(q), sin(q)]])
+    """
+    x_part = _rot_trans(0, sp.sympify(alpha), sp.sympify(a))
+    z_part = _rot_trans(2, sp.sympify(theta), sp.sympify(d))
+    return z_part * x_part if convention == "standard" else x_part * z_part
+
+
 class ChainExpressions:
     """Symbolic kinematics of one chain, built by :attr:`SerialChain.symbolic` (cached; do not mutate).
 
@@ -236,8 +249,7 @@ class ChainExpressions:
                 theta = theta + qs
             else:
                 d = d + qs
-            x_part, z_part = _rot_trans(0, alpha, a), _rot_trans(2, theta, d)
-            A = z_part * x_part if convention == "standard" else x_part * z_part
+            A = dh_link(convention, alpha, a, d, theta)
             frames.append(sp.ImmutableMatrix((frames[-1] * A).applyfunc(_tidy)))
         tool_m = sp.Matrix(4, 4, [_entry(x) for x in tool.flat])
         frames.append(sp.ImmutableMatrix((frames[-1] * tool_m).applyfunc(_tidy)))
@@ -264,6 +276,11 @@ class ChainExpressions:
             col = sp.Matrix.vstack(z.cross(self.p - o), z) if joint.type == "R" else sp.Matrix.vstack(z, sp.zeros(3, 1))
             cols.append(-col if joint.flip else col)
         return sp.ImmutableMatrix(sp.Matrix.hstack(*cols).applyfunc(_tidy))
+
+    @functools.cached_property
+    def planar(self) -> bool:
+        """Whether ``p_z`` does not depend on ``q`` (the tip moves in a plane ``z = const``)."""
+        return all(sp.diff(self.p[2], qi) == 0 for qi in self.q)
 
     @functools.cached_property
     def J_ee(self) -> sp.ImmutableMatrix:
@@ -311,7 +328,7 @@ class SerialChain:
         The table, base to tip (at least one row).
     base, tool : array_like, shape (4, 4)
         Proper homogeneous transforms (finite, last row ``0 0 0 1``, orthonormal rotation with
-        det +1 within :data:`ROTATION_TOL`); identity by default.
+        det +1 within :data:`~robotics_i.tolerances.ROTATION_TOL`); identity by default.
 
     Examples
     --------
@@ -419,12 +436,18 @@ class SerialChain:
             raise ValueError(f"{self.name}: J_p is 3x{self.n}, it has no determinant (use is_singular)")
         return self._eval("det_J", q)
 
+    @property
+    def planar(self) -> bool:
+        """Whether the tip stays in one plane ``z = const`` of the base frame (then its task space is ``x, y``)."""
+        return self.symbolic.planar
+
     def is_singular(self, q: ArrayLike, tol: float = SINGULAR_TOL) -> NDArray[np.bool_]:
-        """Whether the position Jacobian ``J_p = J[:3, :]`` loses rank at ``q``, shape ``(...)``.
+        """Whether the position Jacobian (rows ``x, y, z`` of ``J``; ``x, y`` for a :attr:`planar` arm) loses
+        rank at ``q``, shape ``(...)``.
 
         A test free of units: a revolute column is as long as the tip's distance from the joint's axis, so
         all revolute columns are divided by one common length, the largest distance from the tip to a
-        revolute joint's origin (prismatic columns are unit vectors already).  Then for three joints
+        revolute joint's origin (prismatic columns are unit vectors already).  Then for a square ``J_p``
         ``|det| <= tol``, otherwise the smallest singular value is at most ``tol`` times the largest.
         Dividing each column by its *own* norm (``|det J_p| <= tol * product of column norms``) would be
         scale-free too, but blind to a column that vanishes: the tip on the axis of joint 1, the shoulder
@@ -437,13 +460,114 @@ class SerialChain:
         [True, False]
         """
         tol = v.in_open_interval(tol, "tol", 0.0, 1.0)
-        Jp, F = self.J(q)[..., :3, :], self.frames(q)
+        m = 2 if self.planar else 3
+        Jp, F = self.J(q)[..., :m, :], self.frames(q)
         on_axis = F[..., :-2, :3, 3] if self.convention == "standard" else F[..., 1:-1, :3, 3]  # a point of each axis
         revolute = np.array([j.type == "R" for j in self.joints])
         dist = np.linalg.norm(F[..., -1:, :3, 3] - on_axis, axis=-1)
         scale = np.where(revolute, np.max(np.where(revolute, dist, 0.0), axis=-1, keepdims=True), 1.0)
         unit = np.divide(Jp, scale[..., None, :], out=np.zeros_like(Jp), where=scale[..., None, :] > 0)
-        if self.n == 3:
+        if self.n == m:
             return np.abs(np.linalg.det(unit)) <= tol
         s = np.linalg.svd(unit, compute_uv=False)
         return s[..., -1] <= tol * s[..., 0]
+
+    def size(self) -> float:
+        """A length of the arm: the sum of its constant lengths ``|a|``, ``|d|`` and of the tool's offset (m).
+
+        The scale of the arm's tolerances (the anthropomorphic arm's ``a2 + a3``); at least the smallest
+        positive magnitude for an arm of prismatic joints only.
+
+        Examples
+        --------
+        >>> SerialChain("2R", "standard", [Joint("R", a=1.5), Joint("R", a=1.0)]).size()
+        2.5
+        """
+        total = sum(abs(j.a) + abs(j.d) for j in self.joints) + float(np.linalg.norm(self.tool[:3, 3]))
+        return max(total, MAGNITUDE[0])
+
+    def at(self, q: ArrayLike) -> ChainState:
+        """Everything about one configuration: ``T``, ``J``, ``J_ee``, ``det J_p`` and whether it is singular.
+
+        Examples
+        --------
+        >>> state = SerialChain("2R", "standard", [Joint("R", a=1.0), Joint("R", a=1.0)]).at([0.0, 0.0])
+        >>> state.T[:3, 3].tolist(), state.singular
+        ([2.0, 0.0, 0.0], True)
+        """
+        qa = v.vector(q, "q", self.n)
+        det = float(self.det_J(qa)) if self.position_jacobian_is_square else None
+        return ChainState(self, qa, self.T(qa), self.J(qa), self.J_ee(qa), det, bool(self.is_singular(qa)))
+
+    def position_arm(self) -> Arm:
+        """The chain's position kinematics ``p = f(q)`` as an :class:`~robotics_i.kinematics.Arm`.
+
+        The interface the exercises take: ``p``, the analytic Jacobian (the position rows of :attr:`J`,
+        which equal ``df/dq``), ``det J`` (square ``J_p``), the exact increment ``f(q + dq) - f(q)``.  The
+        task space is ``x, y`` for a :attr:`planar` arm, else ``x, y, z``.
+
+        Examples
+        --------
+        >>> arm = SerialChain("2R", "standard", [Joint("R", a=1.0), Joint("R", a=1.0)]).position_arm()
+        >>> arm.model.m, arm.p([0.0, np.pi / 2]).round(12).tolist()
+        (2, [1.0, 1.0])
+        """
+        return _position_arm(self.name, *self._key())
+
+
+@dataclass(frozen=True)
+class ChainState:
+    """The kinematics of a :class:`SerialChain` at one configuration (:meth:`SerialChain.at`).
+
+    Attributes
+    ----------
+    chain : SerialChain
+    q : ndarray, shape (n,)
+        The configuration (rad for revolute joints, m for prismatic ones).
+    T : ndarray, shape (4, 4)
+        End-effector pose in the base frame (lengths in m).
+    J, J_ee : ndarray, shape (6, n)
+        Geometric Jacobian (rows ``v`` then ``omega``) in the base frame and in the end-effector frame.
+    det_J : float or None
+        ``det J_p`` for three joints (unit ``m^r``, ``r`` revolute joints), else None.
+    singular : bool
+        :meth:`SerialChain.is_singular` at ``q``.
+    """
+
+    chain: SerialChain
+    q: NDArray[np.float64]
+    T: NDArray[np.float64]
+    J: NDArray[np.float64]
+    J_ee: NDArray[np.float64]
+    det_J: float | None
+    singular: bool
+
+    @property
+    def p(self) -> NDArray[np.float64]:
+        """End-effector position (m)."""
+        return self.T[:3, 3]
+
+
+class _ChainModel(KinematicModel):
+    """A :class:`KinematicModel` of a chain: ``det J`` from the chain's guarded factorisation."""
+
+    def __init__(self, name: str, sym: ChainExpressions, m: int) -> None:
+        def build() -> tuple[object, ...]:
+            origins = sp.Matrix.hstack(*(F[:m, 3] for F in sym.frames))
+            return sym.q, sym.params, sym.p[:m, :], origins, sym.J[:m, :]
+
+        super().__init__(name, "".join(j.type for j in sym.joints), m, [s.name for s in sym.params], build)
+        self._sym = sym
+
+    @functools.cached_property
+    def det_J(self) -> sp.Expr:
+        """``det J_p``, factored when it is small enough (:attr:`ChainExpressions.det_J`)."""
+        if self.m == 3 and self.n == 3:
+            return self._sym.det_J
+        return super().det_J
+
+
+@functools.lru_cache(maxsize=64)
+def _position_arm(name: str, convention: str, joints: tuple[Joint, ...], base: tuple, tool: tuple) -> Arm:
+    sym = _expressions(convention, joints, base, tool)
+    return Arm(_ChainModel(name, sym, 2 if sym.planar else 3), sym.values)

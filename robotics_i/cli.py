@@ -1,4 +1,5 @@
-"""Command line: ``robotics-i solve ex1|ex2|ex3 [options] [--json]``, ``check``, ``variant`` and ``sheet``.
+"""Command line: ``robotics-i solve ex1|ex2|ex3 [options] [--json]``, ``kinematics``, ``check``, ``variant``
+and ``sheet``.
 
 Every option defaults to the exam's datum.  Lengths are in m, angles in degrees on the command line
 (reduced to one turn exactly, then converted to radians once, here), and the JSON output is in SI units
@@ -6,6 +7,10 @@ Every option defaults to the exam's datum.  Lengths are in m, angles in degrees 
 quantities (:mod:`robotics_i.quantities`).  Every numeric option accepts every spelling of a number that
 Python's ``float`` accepts (``-6e1``, ``1_000``, ``.5``); bad input prints one line naming the option and
 its allowed range on stderr and exits with status 2.
+
+An arm other than the exam's is given as a TOML arm file (:mod:`robotics_i.armfile`): ``robotics-i
+kinematics ARM.toml --q ...`` evaluates it, ``solve ex1 --arm ARM.toml`` and ``solve ex3 --arm ARM.toml``
+solve the exercises on it.
 """
 
 from __future__ import annotations
@@ -124,7 +129,7 @@ _OPTION = {
     "q2 range [r_min, r_max]": "--q2-range", "q2 range [r_min, r_max] (low end)": "--q2-range",
     "q2 range [r_min, r_max] (high end)": "--q2-range", "V1": "--v1-deg-s", "V2": "--v2",
     "a2": "--a2", "a3": "--a3", "A": "--A", "B": "--B", "A, B": "--A/--B", "L": "--A/--B",
-    "v_max": "--v-max", "a_max": "--a-max", "theta0": "--theta0-deg", "fraction": "--fraction",
+    "v_max": "--v-max", "a_max": "--a-max", "theta0": "--theta0-deg", "arm": "--arm", "fraction": "--fraction",
     "deadline_fraction_of_T": "--deadline-fraction-of-T", "deadline": "--deadline-fraction-of-T",
 }  # fmt: skip
 
@@ -170,13 +175,14 @@ def _parser() -> _Parser:
     solve = sub.add_parser("solve", help="solve one exercise (options default to the exam's data)")
     ex = solve.add_subparsers(dest="exercise", required=True, parser_class=_Parser)
 
-    e1 = ex.add_parser("ex1", help="encoder resolution -> Cartesian uncertainty of a 2R arm")
-    e1.add_argument("--l1", type=_positive, default=EX1.l1, metavar="M", help="link 1 length (m)")
-    e1.add_argument("--l2", type=_positive, default=EX1.l2, metavar="M", help="link 2 length (m)")
-    e1.add_argument("--pulses", type=_pulses, nargs=2, default=list(EX1.pulses), metavar=("N1", "N2"),
-                    help=f"encoder pulses per turn, integers from 1 to {MAX_PULSES}")  # fmt: skip
-    e1.add_argument("--theta-deg", type=_real, nargs=2, default=[round(x / DEG, 9) for x in EX1.theta_hat],
-                    metavar=("T1", "T2"), help="nominal configuration (deg)")  # fmt: skip
+    e1 = ex.add_parser("ex1", help="encoder resolution -> Cartesian uncertainty of a 2R arm (or any arm)")
+    e1.add_argument("--arm", type=Path, metavar="ARM.toml", help="an arm file of revolute joints instead of the 2R arm")
+    e1.add_argument("--l1", type=_positive, metavar="M", help=f"link 1 length (m), default {EX1.l1:g}")
+    e1.add_argument("--l2", type=_positive, metavar="M", help=f"link 2 length (m), default {EX1.l2:g}")
+    e1.add_argument("--pulses", type=_pulses, nargs="+", metavar="N",
+                    help=f"encoder pulses per turn, one per joint, integers from 1 to {MAX_PULSES}")  # fmt: skip
+    e1.add_argument("--theta-deg", type=_real, nargs="+", metavar="T",
+                    help="nominal configuration (deg), one per joint")  # fmt: skip
     e1.add_argument("--quadrature", type=_integer(1, 4), choices=(1, 2, 4), default=EX1.quadrature,
                     help="counts per pulse: 1, 2 or 4")  # fmt: skip
 
@@ -188,19 +194,28 @@ def _parser() -> _Parser:
     e2.add_argument("--v1-deg-s", type=_positive, default=round(EX2.V[0] / DEG, 9), metavar="V1")
     e2.add_argument("--v2", type=_positive, default=EX2.V[1], metavar="V2", help="(m/s)")
 
-    e3 = ex.add_parser("ex3", help="3R arm: kinematic control along a trapezoidal straight path")
-    e3.add_argument("--a2", type=_positive, default=EX3.a2, metavar="M")
-    e3.add_argument("--a3", type=_positive, default=EX3.a3, metavar="M")
+    e3 = ex.add_parser("ex3", help="3R arm (or any 3-joint arm): kinematic control along a trapezoidal straight path")
+    e3.add_argument("--arm", type=Path, metavar="ARM.toml", help="an arm file of 3 joints instead of the 3R arm")
+    e3.add_argument("--a2", type=_positive, metavar="M", help=f"link 2 length (m), default {EX3.a2:g}")
+    e3.add_argument("--a3", type=_positive, metavar="M", help=f"link 3 length (m), default {EX3.a3:g}")
     e3.add_argument("--A", type=_real, nargs=3, default=list(EX3.A), metavar=("X", "Y", "Z"))
     e3.add_argument("--B", type=_real, nargs=3, default=list(EX3.B), metavar=("X", "Y", "Z"))
     e3.add_argument("--v-max", type=_positive, default=EX3.v_max, metavar="V")
     e3.add_argument("--a-max", type=_positive, default=EX3.a_max, metavar="A")
     e3.add_argument("--theta0-deg", type=_real, nargs=3, default=[round(x / DEG, 9) for x in EX3.theta0],
-                    metavar=("T1", "T2", "T3"))  # fmt: skip
+                    metavar=("T1", "T2", "T3"),
+                    help="initial configuration (deg; m for a prismatic joint)")  # fmt: skip
     e3.add_argument("--fraction", type=_fraction, default=EX3.fraction, metavar="F")
     e3.add_argument("--deadline-fraction-of-T", type=_fraction, default=EX3.deadline_fraction_of_T, metavar="R")
     for q in (e1, e2, e3):
         q.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+
+    kin = sub.add_parser("kinematics", help="T(q), p(q), the 6xn geometric Jacobian and det J of an arm file")
+    kin.add_argument("arm", type=Path, metavar="ARM.toml", help="the arm file (TOML)")
+    kin.add_argument("--q", type=_real, nargs="+", required=True, metavar="Q",
+                     help="the configuration, one value per joint (rad, or m for a prismatic joint)")  # fmt: skip
+    kin.add_argument("--q-deg", action="store_true", help="revolute joints' values in degrees")
+    kin.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
 
     sub.add_parser("check", help="every stated value of the exam beside the computed one")
 
@@ -260,26 +275,68 @@ def _data_text(data: Ex1Data | Ex2Data | Ex3Data) -> str:
     return "\n".join(f"{a:<{w}}  {b}" for a, b in rows)
 
 
+def _load_arm(path: Path, option: str) -> Any:
+    from .armfile import ArmFileError, load_arm
+
+    try:
+        return load_arm(path)
+    except ArmFileError as exc:
+        _fail(option, str(exc))
+
+
+def _per_joint(values: list[Any] | None, default: Sequence[Any], n: int, option: str, arm: Any) -> list[Any]:
+    """An option with one value per joint: its values, or the exam's for the exam's arm; the count checked."""
+    if values is None:
+        if arm is not None and n != len(default):
+            _fail(option, f"needs {n} values for {arm.name!r} ({n} joints)")
+        return list(default)
+    if len(values) != n:
+        _fail(option, f"needs {n} values, one per joint{f' of {arm.name!r}' if arm is not None else ''}, "
+                      f"got {len(values)}")  # fmt: skip
+    return values
+
+
+def _no_lengths_with_arm(args: argparse.Namespace, names: Sequence[str]) -> None:
+    for name in names:
+        if getattr(args, name) is not None:
+            _fail(f"--{name}", "cannot be used with --arm: the arm file gives the lengths")
+
+
 def _data(args: argparse.Namespace) -> Ex1Data | Ex2Data | Ex3Data:
     if args.exercise == "ex1":
-        t1, t2 = (_deg_to_rad(x) for x in args.theta_deg)
-        return Ex1Data(args.l1, args.l2, tuple(args.pulses), (t1, t2), args.quadrature)
+        arm = args.arm_chain
+        if arm is not None:
+            _no_lengths_with_arm(args, ("l1", "l2"))
+        n = 2 if arm is None else arm.n
+        pulses = _per_joint(args.pulses, EX1.pulses, n, "--pulses", arm)
+        theta = _per_joint(args.theta_deg, [round(x / DEG, 9) for x in EX1.theta_hat], n, "--theta-deg", arm)
+        l1 = EX1.l1 if args.l1 is None else args.l1
+        l2 = EX1.l2 if args.l2 is None else args.l2
+        return Ex1Data(l1, l2, tuple(pulses), tuple(_deg_to_rad(x) for x in theta), args.quadrature)
     if args.exercise == "ex2":
         lo, hi = args.q1_range_deg
         if not lo < hi or hi - lo > 360:
             _fail("--q1-range-deg", f"needs LO < HI and HI - LO <= 360, got {lo:g} {hi:g}")
         return Ex2Data(_range_to_rad(lo, hi), tuple(args.q2_range), (args.v1_deg_s * DEG, args.v2))
-    a, b, c = (_deg_to_rad(x) for x in args.theta0_deg)
-    theta0 = (a, b, c)
-    return Ex3Data(args.a2, args.a3, tuple(args.A), tuple(args.B), args.v_max, args.a_max, theta0, args.fraction,
+    arm = args.arm_chain
+    types = "RRR" if arm is None else arm.joint_types
+    if arm is not None:
+        _no_lengths_with_arm(args, ("a2", "a3"))
+    t1, t2, t3 = (x if t == "P" else _deg_to_rad(x) for x, t in zip(args.theta0_deg, types, strict=False))
+    theta0 = (t1, t2, t3)
+    a2 = EX3.a2 if args.a2 is None else args.a2
+    a3 = EX3.a3 if args.a3 is None else args.a3
+    return Ex3Data(a2, a3, tuple(args.A), tuple(args.B), args.v_max, args.a_max, theta0, args.fraction,
                    args.deadline_fraction_of_T)  # fmt: skip
 
 
-def _solved(exercise: str, data: Any) -> Any:
+def _solved(exercise: str, data: Any, arm: Any = None) -> Any:
     from . import exercises
 
     if exercise == "ex2":
         return exercises.solve_ex2(data, closed_form=False)
+    if arm is not None:
+        return getattr(exercises, f"solve_{exercise}")(data, arm=arm)
     return getattr(exercises, f"solve_{exercise}")(data)
 
 
@@ -322,6 +379,18 @@ def _sheet(args: argparse.Namespace) -> int:
     return 0
 
 
+def _kinematics(args: argparse.Namespace) -> int:
+    from .quantities import KINEMATICS, to_json, to_text
+
+    arm = _load_arm(args.arm, "ARM.toml")
+    q = _per_joint(args.q, (), arm.n, "--q", arm)
+    if args.q_deg:
+        q = [x if t == "P" else _deg_to_rad(x) for x, t in zip(q, arm.joint_types, strict=True)]
+    state = arm.at(q)
+    print(json.dumps(to_json(KINEMATICS, state), allow_nan=False) if args.json else to_text(KINEMATICS, state))
+    return 0
+
+
 def _check() -> int:
     from .check import check_all
 
@@ -342,6 +411,16 @@ def _check() -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``robotics-i`` and ``python -m robotics_i``."""
+    try:
+        return _main(argv)
+    except BrokenPipeError:  # the reader stopped reading (``| head``): not an error of ours
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+
+
+def _main(argv: Sequence[str] | None) -> int:
     from ._validate import InvalidParameterError
 
     args = _parser().parse_args(argv)
@@ -351,8 +430,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _variant(args)
     if args.command == "sheet":
         return _sheet(args)
+    if args.command == "kinematics":
+        return _kinematics(args)
+    args.arm_chain = _load_arm(args.arm, "--arm") if getattr(args, "arm", None) is not None else None
     try:
-        out = _render(args.exercise, _solved(args.exercise, _data(args)), args.json)
+        out = _render(args.exercise, _solved(args.exercise, _data(args), args.arm_chain), args.json)
     except SingularConfigurationError as exc:
         option = _OPTION.get(exc.parameter or "theta0", "--theta0-deg")
         message = str(exc)[len(exc.parameter or "q") + 2 :]

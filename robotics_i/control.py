@@ -34,9 +34,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
 from ._lambdify import compiled, formula
-from .kinematics import Arm, solve_regular
+from .kinematics import Arm, SingularConfigurationError, solve_regular
 from .timing import TrapezoidalProfile
-from .tolerances import ZERO_ERROR_REL
+from .tolerances import SINGULAR_REL, ZERO_ERROR_REL
 
 if TYPE_CHECKING:
     pass
@@ -320,6 +320,7 @@ def simulate(
     t_eval: ArrayLike | None = None,
     rtol: float = 1e-10,
     atol: float = 1e-12,
+    regularity: Callable[[NDArray[np.float64]], float] | None = None,
 ) -> ClosedLoopRun:
     """Continuous-time closed loop of the nonlinear arm (``scipy.integrate.solve_ivp``, LSODA).
 
@@ -346,10 +347,20 @@ def simulate(
         The sample times instead (increasing, in ``[0, t_end]``).
     rtol, atol : float
         Integrator tolerances (``atol`` in rad).
+    regularity : callable, optional
+        ``regularity(q)``: a signed, scale-free measure that vanishes where ``J`` is singular (such as
+        ``det J`` over a power of the arm's size).  The integration stops where it changes sign or its
+        size falls to :data:`~robotics_i.tolerances.SINGULAR_REL` (events of ``solve_ivp``, located
+        between the integrator's steps), instead of chasing a command that grows without bound.
 
     Returns
     -------
     ClosedLoopRun
+
+    Raises
+    ------
+    SingularConfigurationError
+        If ``regularity`` stops the motion, or ``J`` is singular where the law is evaluated.
 
     Examples
     --------
@@ -388,14 +399,65 @@ def simulate(
         J = pJ(q)[1]
         return np.asarray(-T_nom * np.linalg.solve(J, Km @ J), dtype=np.float64)
 
-    sol = integrate.solve_ivp(rhs, (0.0, tau_end), q_init, method="LSODA", t_eval=tau_eval, rtol=rtol, atol=atol,
-                              jac=jac)  # fmt: skip
-    if not sol.success:  # pragma: no cover - a smooth right-hand side away from singularities
-        raise RuntimeError(f"closed-loop integration failed: {sol.message}")
-    t = sol.t * T_nom
+    if regularity is None:
+        sol = integrate.solve_ivp(rhs, (0.0, tau_end), q_init, method="LSODA", t_eval=tau_eval, rtol=rtol,
+                                  atol=atol, jac=jac)  # fmt: skip
+        if not sol.success:  # pragma: no cover - a smooth right-hand side away from singularities
+            raise RuntimeError(f"closed-loop integration failed: {sol.message}")
+        tau, y = sol.t, sol.y.T
+    else:
+        tau, y = tau_eval, _watched(rhs, jac, q_init, tau_end, tau_eval, rtol, atol, regularity, T_nom)
+    t = tau * T_nom
     for te in extra:  # the requested instants exactly, not their image through tau
         t[np.argmin(np.abs(t - te))] = te
-    return _run(arm, law, traj, t, sol.y.T)
+    return _run(arm, law, traj, t, y)
+
+
+#: Most integrator steps :func:`simulate` takes while it watches the regularity: a regular motion needs a
+#: few hundred; a motion that creeps towards a singularity is stopped here instead of hanging.
+MAX_WATCHED_STEPS = 20_000
+
+
+def _watched(rhs: Callable[[float, NDArray[np.float64]], NDArray[np.float64]],
+             jac: Callable[[float, NDArray[np.float64]], NDArray[np.float64]], q0: NDArray[np.float64],
+             tau_end: float, tau_eval: NDArray[np.float64], rtol: float, atol: float,
+             measure: Callable[[NDArray[np.float64]], float], T_nom: float) -> NDArray[np.float64]:  # fmt: skip
+    """LSODA step by step, the regularity measured after every step; the states at ``tau_eval``.
+
+    Each step's own dense output gives the samples inside it.  (``solve_ivp``'s events would locate the
+    crossing more finely, but with LSODA their root search can fail on the interpolant's own signs.)
+    """
+    from scipy import integrate
+
+    def stop(q: NDArray[np.float64], tau: float, what: str) -> SingularConfigurationError:
+        return SingularConfigurationError(
+            q, 0.0, f"the controlled motion {what} at t = {tau * T_nom:.6g} s, q = {np.round(q, 6).tolist()}", "q0"
+        )
+
+    m0 = measure(q0)
+    if not abs(m0) > SINGULAR_REL:
+        raise SingularConfigurationError(q0, m0, "the initial configuration is singular", "q0")
+    solver = integrate.LSODA(rhs, 0.0, q0, tau_end, rtol=rtol, atol=atol, jac=jac)
+    out = np.empty((tau_eval.size, q0.size))
+    k, steps = 0, 0
+    dense: Callable[[float], NDArray[np.float64]] = lambda tau: solver.y  # noqa: E731 - replaced after a step
+    while True:
+        if tau_eval[k] <= solver.t:  # samples already passed (tau = 0 first)
+            out[k] = solver.y if tau_eval[k] == solver.t else dense(tau_eval[k])
+            k += 1
+            if k == tau_eval.size:
+                return out
+            continue
+        message = solver.step()
+        steps += 1
+        if solver.status == "failed":
+            raise stop(solver.y, solver.t, f"cannot be integrated ({message})")
+        m = measure(solver.y)
+        if not abs(m) > SINGULAR_REL or np.sign(m) != np.sign(m0):
+            raise stop(solver.y, solver.t, "reaches a singular configuration")
+        if steps > MAX_WATCHED_STEPS:
+            raise stop(solver.y, solver.t, f"needs more than {MAX_WATCHED_STEPS} steps, close to a singularity,")
+        dense = solver.dense_output()
 
 
 def simulate_discrete(

@@ -41,7 +41,7 @@ class Ex1Data:
     l1, l2 : float
         Link lengths (m).
     pulses : tuple of int
-        Encoder pulses per turn at joints 1 and 2.
+        Encoder pulses per turn, one per joint (joints 1 and 2 of the exam's arm).
     theta_hat : tuple of float
         Nominal configuration (rad).
     quadrature : int
@@ -50,8 +50,8 @@ class Ex1Data:
 
     l1: float = 0.1492
     l2: float = 0.1905
-    pulses: tuple[int, int] = (8192, 4096)
-    theta_hat: tuple[float, float] = (45.0 * DEG, -60.0 * DEG)
+    pulses: tuple[int, ...] = (8192, 4096)
+    theta_hat: tuple[float, ...] = (45.0 * DEG, -60.0 * DEG)
     quadrature: int = 1
 
 

@@ -10,7 +10,9 @@ gives an answer or a clear refusal: an :class:`~robotics_i._validate.InvalidPara
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,9 +39,22 @@ from .kinematics import (
     planar_rp_arm,
 )
 from .timing import JointPath, MinTimeResult, RPClosedForm, rp_line_min_time, rp_saturated_closed_form
-from .tolerances import MAX_STIFFNESS, MOTION_REL, REST_REL, SHARE_TOL, SINGULAR_REL, ZERO_ERROR_REL
+from .tolerances import (
+    ANGLE_SNAP_TOL,
+    FIDELITY_REL,
+    MAX_STIFFNESS,
+    MOTION_REL,
+    REST_REL,
+    SHARE_TOL,
+    SINGULAR_REL,
+    TIE_REL,
+    ZERO_ERROR_REL,
+)
 from .uncertainty import Corner, UncertaintyResult, encoder_resolution, worst_case_error
 from .workspace import AnnularSector, Segment, longest_segment
+
+if TYPE_CHECKING:
+    from .chain import SerialChain
 
 __all__ = [
     "Ex1Result",
@@ -67,38 +82,82 @@ class Ex1Result:
     arm : Arm
     uncertainty : UncertaintyResult
     worst_same_signs : bool
-        Whether the worst corner of the joint box has all its errors of one sign.
-    relative_det_J : float
+        Whether the worst corner of the joint box has all its errors of one sign (every worst corner, when
+        several tie within :data:`~robotics_i.tolerances.TIE_REL`).
+    relative_det_J : float or None
         ``|det J(theta_hat)|`` over the product of the column norms: 1 for orthogonal columns, 0 at a
-        singular configuration.
+        singular configuration (None when ``J`` is not square: an arm given as a chain).
     """
 
     data: Ex1Data
     arm: Arm
     uncertainty: UncertaintyResult
     worst_same_signs: bool
-    relative_det_J: float
+    relative_det_J: float | None
 
     def corner(self, signs: tuple[int, ...]) -> Corner:
         """The corner of the joint box with the given signs, e.g. ``(1, -1)``."""
         return next(c for c in self.uncertainty.corners if c.signs == tuple(signs))
 
 
-def solve_ex1(data: Ex1Data = EX1) -> Ex1Result:
-    """Worst-case Cartesian uncertainty of a 2R arm from its encoder resolutions.
+def solve_ex1(data: Ex1Data = EX1, *, arm: SerialChain | None = None) -> Ex1Result:
+    """Worst-case Cartesian uncertainty of an arm from its encoder resolutions.
+
+    Parameters
+    ----------
+    data : Ex1Data
+        The exam's kind of data; ``pulses`` and ``theta_hat`` have one entry per joint.
+    arm : SerialChain, optional
+        Any arm of revolute joints (e.g. from an arm file, :func:`robotics_i.armfile.load_arm`) instead
+        of the planar 2R arm of lengths ``data.l1``, ``data.l2`` (which are then not used).  Its task
+        space is ``x, y`` for a planar arm, else ``x, y, z``.
 
     Examples
     --------
     >>> round(solve_ex1().uncertainty.max_norm * 1e3, 4)
     0.5054
     """
-    arm = planar_2r_arm(data.l1, data.l2)
-    q = v.vector(data.theta_hat, "theta_hat", 2)
+    if arm is None:
+        model = planar_2r_arm(data.l1, data.l2)
+    else:
+        model = _chain_arm(arm, "exercise 1")
+        prismatic = [i for i, j in enumerate(arm.joint_types, start=1) if j == "P"]
+        if prismatic:
+            raise v.InvalidParameterError(
+                "arm", f"exercise 1 reads rotary encoders: joint {prismatic[0]} of {arm.name!r} is prismatic"
+            )
+        if arm.n > MAX_EX1_JOINTS:
+            raise v.InvalidParameterError(
+                "arm",
+                f"exercise 1 visits all 2^n corners of the joint box: at most {MAX_EX1_JOINTS} joints, got {arm.n}",
+            )
+    n = model.model.n
+    q = v.vector(data.theta_hat, "theta_hat", n)
+    count = len(data.pulses) if isinstance(data.pulses, list | tuple | np.ndarray) else None
+    if count != n:
+        raise v.InvalidParameterError("pulses", f"needs {n} pulse counts, one per joint, got {data.pulses!r}")
     r = encoder_resolution(data.pulses, data.quadrature)
-    u = worst_case_error(arm, q, r)
+    u = worst_case_error(model, q, r)
     J = u.J
-    rel = abs(float(np.linalg.det(J))) / max(float(np.prod(np.linalg.norm(J, axis=0))), np.finfo(float).tiny)
-    return Ex1Result(data, arm, u, len(set(u.worst.signs)) == 1, rel)
+    rel = None
+    if J.shape[0] == J.shape[1]:
+        rel = abs(float(np.linalg.det(J))) / max(float(np.prod(np.linalg.norm(J, axis=0))), np.finfo(float).tiny)
+    ties = [c for c in u.corners if c.norm >= u.max_norm * (1 - TIE_REL)]  # e.g. a column orthogonal to the others
+    return Ex1Result(data, model, u, all(len(set(c.signs)) == 1 for c in ties), rel)
+
+
+#: Most joints exercise 1 takes: its exact worst case visits the 2^n corners of the joint box.
+MAX_EX1_JOINTS = 16
+
+
+def _chain_arm(arm: object, where: str) -> Arm:
+    from .chain import SerialChain
+
+    if not isinstance(arm, SerialChain):
+        raise v.InvalidParameterError(
+            "arm", f"{where} takes a SerialChain (robotics_i.armfile.load_arm reads one), got {type(arm).__name__}"
+        )
+    return arm.position_arm()
 
 
 # ------------------------------------------------------------------------ exercise 2
@@ -256,14 +315,19 @@ class Regularity:
     relative_margin : float
         ``min(distance from the axis / arm size, |sin q3|)`` over the path and the motion: how close to
         singular, scale-free (singular at :data:`~robotics_i.tolerances.SINGULAR_REL` or below).
+
+    For an arm given as a chain (``solve_ex3(arm=...)``) only ``relative_margin`` is known, and it is
+    measured differently: the smallest ``|det J| / size^r`` (``r`` revolute joints, ``size`` from
+    :meth:`robotics_i.chain.SerialChain.size`) over the simulated motion, whose integration stops at a
+    singularity; the other fields are None.
     """
 
-    path_dist_z0: float
-    path_reach: tuple[float, float]
-    path_sin_q3: float
-    motion_dist_z0: float
-    motion_reach: tuple[float, float]
-    motion_sin_q3: float
+    path_dist_z0: float | None
+    path_reach: tuple[float, float] | None
+    path_sin_q3: float | None
+    motion_dist_z0: float | None
+    motion_reach: tuple[float, float] | None
+    motion_sin_q3: float | None
     relative_margin: float
 
 
@@ -343,12 +407,12 @@ class Ex3Result:
     sampled_stable: bool | None = None
 
     @property
-    def path_dist_z0(self) -> float:
+    def path_dist_z0(self) -> float | None:
         """Smallest distance of the desired path from the axis of joint 1 (m)."""
         return self.regularity.path_dist_z0
 
     @property
-    def path_reach(self) -> tuple[float, float]:
+    def path_reach(self) -> tuple[float, float] | None:
         """Smallest and largest distance of the desired path from the shoulder (m)."""
         return self.regularity.path_reach
 
@@ -391,31 +455,103 @@ def path_reach(traj: CartesianTrajectory, shoulder: NDArray[np.float64] | None =
     return float(np.linalg.norm(A + t * d)), max(float(np.linalg.norm(A)), float(np.linalg.norm(B)))
 
 
-def _ex3_checked(data: Ex3Data) -> tuple[Arm, CartesianTrajectory, NDArray[np.float64], float]:
-    arm = anthropomorphic_arm(data.a2, data.a3)
+_Checked = tuple[Arm, CartesianTrajectory, NDArray[np.float64], float, float, "SerialChain | None"]
+
+
+def _ex3_checked(data: Ex3Data, chain: SerialChain | None) -> _Checked:
+    """The arm, the desired motion, ``q0``, the deadline and the arm's size, or the datum that is wrong."""
+    if chain is not None and (lengths := _anthropomorphic_lengths(chain)) is not None:
+        chain = None
+        arm = anthropomorphic_arm(*lengths)  # d1 too
+        size = float(sum(lengths[:2]))
+    elif chain is None:
+        arm = anthropomorphic_arm(data.a2, data.a3)
+        size = float(sum(arm.values[:2]))
+    else:
+        arm = _chain_arm(chain, "exercise 3")
+        if chain.n != 3 or arm.model.m != 3:
+            raise v.InvalidParameterError(
+                "arm", f"exercise 3 controls a position in space with 3 joints; {chain.name!r} has {chain.n} joints"
+                + (" and moves in a plane" if arm.model.m != 3 else "")
+            )  # fmt: skip
+        size = chain.size()
     A = v.vector(data.A, "A", 3)
     B = v.vector(data.B, "B", 3)
     if np.array_equal(A, B):
         raise v.InvalidParameterError("B", "must differ from A")
     traj = linear_trajectory(A, B, v.magnitude(data.v_max, "v_max", "m/s"), v.magnitude(data.a_max, "a_max", "m/s^2"))
-    a2, a3 = arm.values[:2]
-    lo, hi = abs(a2 - a3), a2 + a3
-    S = arm.shoulder()
-    for name, P in (("A", traj.A), ("B", traj.B)):
-        r = float(np.linalg.norm(P - S))
-        if not lo < r < hi:
-            raise v.InvalidParameterError(
-                name, f"outside the workspace: needs {lo:g} < |{name} - shoulder| < {hi:g} m, got {r:.6g}"
-            )
-    if not path_reach(traj, S)[0] > lo:
-        raise v.InvalidParameterError("A, B", f"the path enters the inner hole |p| <= {lo:g} m of the workspace")
+    if chain is None:
+        a2, a3 = arm.values[:2]
+        lo, hi = abs(a2 - a3), a2 + a3
+        S = arm.shoulder()
+        for name, P in (("A", traj.A), ("B", traj.B)):
+            r = float(np.linalg.norm(P - S))
+            if not lo < r < hi:
+                raise v.InvalidParameterError(
+                    name, f"outside the workspace: needs {lo:g} < |{name} - shoulder| < {hi:g} m, got {r:.6g}"
+                )
+        if not path_reach(traj, S)[0] > lo:
+            raise v.InvalidParameterError("A, B", f"the path enters the inner hole |p| <= {lo:g} m of the workspace")
     q0 = v.vector(data.theta0, "theta0", 3)
     r = v.in_open_interval(data.deadline_fraction_of_T, "deadline_fraction_of_T", 0.0, 1.0)
     td = r * traj.profile.T
     if not td > 0.0:
         raise v.InvalidParameterError("deadline_fraction_of_T", f"gives a deadline of 0 s, got {r!r}")
     v.in_open_interval(data.fraction, "fraction", 0.0, 1.0)
-    return arm, traj, q0, td
+    return arm, traj, q0, td, size, chain
+
+
+def _anthropomorphic_lengths(chain: SerialChain) -> tuple[float, float, float] | None:
+    """``(a2, a3, d1)`` when the chain's DH table is the anthropomorphic arm's, row for row, else None.
+
+    The table must read as :func:`~robotics_i.kinematics.anthropomorphic_3r` does: standard convention,
+    rows ``(alpha, a, d, theta) = (pi/2, 0, d1, 0), (0, a2, 0, 0), (0, a3, 0, 0)``, no flipped joint, no base
+    or tool transform.  Exercise 3 then takes its exact route (closed-form motion, certified regularity).
+    """
+    j = chain.joints
+    if chain.convention != "standard" or chain.joint_types != "RRR" or any(x.flip for x in j):
+        return None
+    if not (np.array_equal(chain.base, np.eye(4)) and np.array_equal(chain.tool, np.eye(4))):
+        return None
+    first = abs(j[0].alpha - math.pi / 2) <= ANGLE_SNAP_TOL and j[0].a == 0 and j[0].theta == 0
+    rest = all(x.alpha == 0 and x.d == 0 and x.theta == 0 and x.a > 0 for x in j[1:])
+    return (j[1].a, j[2].a, j[0].d) if first and rest else None
+
+
+def _chain_regularity(chain: SerialChain, size: float) -> Callable[[NDArray[np.float64]], float]:
+    """``q -> det J_p(q) / size^r`` (``r`` revolute joints): signed, scale-free, zero where ``J_p`` is singular."""
+    scale = size ** chain.joint_types.count("R")
+    det = chain.symbolic.numeric("det_J")
+    values = chain.symbolic.values
+
+    def measure(q: NDArray[np.float64]) -> float:
+        return float(det(*q, *values)) / scale
+
+    return measure
+
+
+def _chain_run(chain: SerialChain, arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64],
+               q0: NDArray[np.float64], e0: NDArray[np.float64], t: NDArray[np.float64],
+               size: float) -> tuple[ClosedLoopRun, Regularity]:  # fmt: skip
+    """The closed loop of an arm given as a chain, integrated with its regularity watched, and that regularity."""
+    measure = _chain_regularity(chain, size)
+    if not abs(measure(q0)) > SINGULAR_REL:
+        raise SingularConfigurationError(q0, float(arm.det_J(q0)), "the initial configuration is singular", "theta0")
+    try:
+        run = simulate(arm, traj, K, q0, t_eval=t, regularity=measure)
+    except SingularConfigurationError as exc:
+        raise SingularConfigurationError(
+            exc.q, exc.det, str(exc).split(": ", 1)[1] + " (the desired path leaves the arm's workspace, or the "
+            "motion crosses a singular set)", "theta0",
+        ) from None  # fmt: skip
+    drift = float(np.abs(run.e - closed_loop_error(np.diag(K), e0, run.t)).max())
+    if not drift <= FIDELITY_REL * size:
+        raise SingularConfigurationError(
+            run.q[-1], 0.0, f"the integrated motion departs from the exact error decay by {drift:.3g} m "
+            f"(more than {FIDELITY_REL:g} of the arm's size): too close to a singularity to trust", "theta0",
+        )  # fmt: skip
+    margin = float(np.abs([measure(q) for q in run.q]).min())
+    return run, Regularity(None, None, None, None, None, None, margin)
 
 
 def _sin_q3(r: float, a2: float, a3: float) -> float:
@@ -513,8 +649,8 @@ def _max_ratio_after(run: ClosedLoopRun, deadline: float, n0: float) -> float:
 
 
 def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, Tc: float | None = None,
-              n_samples: int = 1001, simulated: bool = False) -> Ex3Result:  # fmt: skip
-    """Kinematic control of the 3R arm along a trapezoidal straight path.
+              n_samples: int = 1001, simulated: bool = False, arm: SerialChain | None = None) -> Ex3Result:  # fmt: skip
+    """Kinematic control of a 3-joint arm along a trapezoidal straight path.
 
     Parameters
     ----------
@@ -529,6 +665,11 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     simulated : bool
         Integrate the closed loop numerically (:func:`~robotics_i.control.simulate`) instead of
         evaluating its exact solution (:func:`exact_run`); the answers agree to the integrator's tolerance.
+    arm : SerialChain, optional
+        Any arm of 3 joints that moves in space (e.g. from an arm file) instead of the anthropomorphic arm
+        of lengths ``data.a2``, ``data.a3`` (not used then); ``data.theta0`` in rad, or m for a prismatic
+        joint.  Its closed loop is integrated (``simulated`` is implied), its regularity watched along the
+        integration (:class:`Regularity`); whether the path is reachable shows as a singularity met.
 
     Raises
     ------
@@ -542,10 +683,10 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     >>> round(res.k_min[1], 4), res.k_min[0] is None, res.joints_at_rest_at_start
     (2.6209, True, (True, False, False))
     """
-    arm, traj, q0, td = _ex3_checked(data)
-    a2, a3 = arm.values[:2]
-    size = a2 + a3
-    p0 = arm.p(q0)
+    robot, traj, q0, td, size, chain = _ex3_checked(data, arm)
+    if arm is not None and chain is None:  # the anthropomorphic arm, from a file: its lengths in the data
+        data = replace(data, a2=robot.values[0], a3=robot.values[1])
+    p0 = robot.p(q0)
     e0 = traj.p_d(0.0) - p0
     k_min = minimal_gains(e0, data.fraction, td, size)
     zero = all(k is None for k in k_min)
@@ -564,16 +705,19 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
             f"gives k T = {stiffness:.3g} > {MAX_STIFFNESS:g}: the error would vanish within 1e-10 T, "
             "a loop too stiff to simulate faithfully",
         )
-    reg = _regularity(arm, traj, np.diag(K), e0, q0)
     n = max(v.positive_int(n_samples, "n_samples"), 3)
     T = traj.profile.T
     fast = np.geomspace(1e-4, 20.0, 60) / K.min()  # resolves the decay of the initial error, however fast
     t = np.unique(np.concatenate([np.linspace(0.0, T, n), [td], fast[fast < T]]))
-    run = simulate(arm, traj, K, q0, t_eval=t) if simulated else exact_run(arm, traj, K, q0, t)
-    # |sin q3| from the joint angles keeps the digits that |p - shoulder| loses next to a stretched elbow
-    s3 = float(np.abs(np.sin(run.q[:, 2])).min())
-    reg = replace(reg, motion_sin_q3=s3, relative_margin=min(reg.path_dist_z0 / size, reg.path_sin_q3,
-                                                              reg.motion_dist_z0 / size, s3))  # fmt: skip
+    if chain is not None:
+        run, reg = _chain_run(chain, robot, traj, K, q0, e0, t, size)
+    else:
+        reg = _regularity(robot, traj, np.diag(K), e0, q0)
+        run = simulate(robot, traj, K, q0, t_eval=t) if simulated else exact_run(robot, traj, K, q0, t)
+        # |sin q3| from the joint angles keeps the digits that |p - shoulder| loses next to a stretched elbow
+        s3 = float(np.abs(np.sin(run.q[:, 2])).min())
+        margins = (reg.path_dist_z0 or 0.0) / size, reg.path_sin_q3 or 0.0, (reg.motion_dist_z0 or 0.0) / size, s3
+        reg = replace(reg, motion_sin_q3=s3, relative_margin=min(margins))
     n0 = float(np.linalg.norm(e0))
     if zero:
         ratio = ratio_after = None
@@ -587,8 +731,9 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     stays_zero = tuple(bool(x) for x in np.abs(e_exact).max(axis=0) <= ztol)
     keeps_sign = tuple(bool(np.all(e_exact[:, i] * np.sign(e0[i]) >= -ztol)) for i in range(3))
     excursion = np.ptp(run.q, axis=0)
-    moves = tuple(bool(x > MOTION_REL) for x in excursion)
-    J0 = arm.J(q0)
+    unit = np.array([size if j == "P" else 1.0 for j in robot.model.joints])  # rad, or the arm's size
+    moves = tuple(bool(x > MOTION_REL * u) for x, u in zip(excursion, unit, strict=True))
+    J0 = robot.J(q0)
     e0_counted = np.array([0.0 if k is None else e for k, e in zip(k_min, e0, strict=True)])  # zero means zero
     qdot0 = np.linalg.solve(J0, traj.pd_dot(0.0) + K * e0_counted)
     share = np.linalg.norm(J0, axis=0) * np.abs(qdot0)
@@ -600,12 +745,12 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     if Tc is not None:
         tc = v.positive(Tc, "Tc")
         try:
-            run_d = simulate_discrete(arm, traj, K, q0, Tc=tc)
+            run_d = simulate_discrete(robot, traj, K, q0, Tc=tc)
         except SingularConfigurationError:  # an unstable sampled loop can drive the arm into a singularity
             run_d = None
         ratio_d = (math.inf if run_d is None else _max_ratio_after(run_d, td, n0)) if not zero else None
         stable_d = bool(np.all(K < 2.0 / tc))
     return Ex3Result(
-        data, arm, traj, q0, p0, e0, td, k_min, K, run, zero, ratio, ratio_after, bool(meets), stays_zero,
+        data, robot, traj, q0, p0, e0, td, k_min, K, run, zero, ratio, ratio_after, bool(meets), stays_zero,
         keeps_sign, reg, float(np.abs(run.det_J).min()), moves, rest0, run_d, ratio_d, stable_d,
     )  # fmt: skip

@@ -8,9 +8,9 @@ expressions numerically, vectorised over any batch of configurations (shape ``(.
 named below are registered formulas (:mod:`robotics_i._lambdify`): their numeric code is generated once
 from the sympy expressions, so evaluating them needs no symbolic work.
 
-Models provided:
+Models provided (any other serial chain: :class:`robotics_i.chain.SerialChain`, whose
+:meth:`~robotics_i.chain.SerialChain.position_arm` is an :class:`Arm` too):
 
-* :func:`dh_model` -- any serial chain from a Denavit-Hartenberg table;
 * :func:`planar_2r` -- the planar 2R arm (a two-row DH chain, z dropped);
 * :func:`planar_rp` -- the planar RP robot in polar form ``p = q2 (cos q1, sin q1)``;
 * :func:`anthropomorphic_3r` -- the 3R anthropomorphic arm (elbow type).
@@ -38,15 +38,12 @@ if TYPE_CHECKING:
 
 __all__ = [
     "Arm",
-    "DHRow",
     "KinematicModel",
     "SingularConfigurationError",
     "UnreachablePointError",
     "anthropomorphic_3r",
     "anthropomorphic_arm",
     "anthropomorphic_inverse",
-    "dh_model",
-    "dh_transform",
     "exact_increment",
     "is_singular",
     "planar_2r",
@@ -91,53 +88,6 @@ class UnreachablePointError(ValueError):
 
 
 # --------------------------------------------------------------------------- symbolic pieces
-
-
-@dataclass(frozen=True)
-class DHRow:
-    """One row of a Denavit-Hartenberg table (standard convention).
-
-    The homogeneous transform of the row is ``Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)``; the
-    joint variable replaces ``theta`` for a revolute joint and ``d`` for a prismatic one.
-
-    Parameters
-    ----------
-    alpha, a, d, theta : float or sympy expression
-        Twist (rad), length (m), offset (m) and angle (rad).  ``theta`` (revolute) or ``d``
-        (prismatic) is the *offset* added to the joint variable.
-    joint : {"R", "P"}
-        Joint type.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> DHRow(alpha=sp.pi / 2, a=0, d=0, theta=0, joint="R").joint
-    'R'
-    """
-
-    alpha: object = 0
-    a: object = 0
-    d: object = 0
-    theta: object = 0
-    joint: Literal["R", "P"] = "R"
-
-    def __post_init__(self) -> None:
-        v.choice(self.joint, "joint", ("R", "P"))
-
-
-def dh_transform(alpha: object, a: object, d: object, theta: object) -> sp.Matrix:
-    """Homogeneous transform of one DH row, ``Rot_z(theta) Trans_z(d) Trans_x(a) Rot_x(alpha)``.
-
-    Examples
-    --------
-    >>> dh_transform(0, 1, 0, 0)[0, 3]
-    1
-    """
-    import sympy as sp
-
-    ca, sa = sp.cos(alpha), sp.sin(alpha)
-    ct, st = sp.cos(theta), sp.sin(theta)
-    return sp.Matrix([[ct, -st * ca, st * sa, a * ct], [st, ct * ca, -ct * sa, a * st], [0, sa, ca, d], [0, 0, 0, 1]])
 
 
 def exact_increment(expr: sp.Expr, shift: dict[Any, Any]) -> sp.Expr:
@@ -206,6 +156,7 @@ class _Symbolic:
     params: tuple[Any, ...]
     p: Any
     origins: Any
+    J: Any = None
 
 
 class KinematicModel:
@@ -228,7 +179,8 @@ class KinematicModel:
     build : callable
         ``build() -> (q, params, p, origins)``: joint symbols, parameter symbols, the end-effector
         position (a column) and the positions of the base, of each joint's frame and of the end effector
-        (one per column, for drawing the arm).
+        (one per column, for drawing the arm); optionally a fifth item, ``df/dq`` when the caller has
+        it already (the position rows of a geometric Jacobian), instead of differentiating ``p``.
     key : str, optional
         Name of the model's registered formulas.
 
@@ -242,7 +194,7 @@ class KinematicModel:
     """
 
     def __init__(self, name: str, joints: str, m: int, params: Sequence[str],
-                 build: Callable[[], tuple[Any, Any, Any, Any]], key: str | None = None) -> None:  # fmt: skip
+                 build: Callable[[], tuple[Any, ...]], key: str | None = None) -> None:  # fmt: skip
         self.name, self.joints, self.m, self.param_names, self.key = name, joints, m, tuple(params), key
         self._build = build
 
@@ -258,8 +210,9 @@ class KinematicModel:
     def _symbolic(self) -> _Symbolic:
         import sympy as sp
 
-        q, params, p, origins = self._build()
-        return _Symbolic(tuple(q), tuple(params), sp.ImmutableMatrix(p), sp.ImmutableMatrix(origins))
+        q, params, p, origins, *J = self._build()
+        return _Symbolic(tuple(q), tuple(params), sp.ImmutableMatrix(p), sp.ImmutableMatrix(origins),
+                         sp.ImmutableMatrix(J[0]) if J else None)  # fmt: skip
 
     @property
     def q(self) -> tuple[sp.Symbol, ...]:
@@ -283,9 +236,11 @@ class KinematicModel:
 
     @functools.cached_property
     def J(self) -> sp.ImmutableMatrix:
-        """Analytic Jacobian ``df/dq`` (simplified)."""
+        """Analytic Jacobian ``df/dq`` (simplified), or the one ``build`` gave."""
         import sympy as sp
 
+        if self._symbolic.J is not None:
+            return self._symbolic.J
         return sp.ImmutableMatrix(sp.simplify(self.p.jacobian(self.q)))
 
     @functools.cached_property
@@ -499,48 +454,17 @@ def solve_regular(
 # --------------------------------------------------------------------------- the models
 
 
-def dh_model(name: str, rows: Sequence[DHRow], params: Sequence[sp.Symbol]) -> KinematicModel:
-    """Position kinematics of a serial chain from its DH table.
-
-    Parameters
-    ----------
-    name : str
-        Name of the robot.
-    rows : sequence of DHRow
-        The table, base to tip.  Entries may contain the symbols ``params``.
-    params : sequence of sympy.Symbol
-        Symbols used in the table for geometric parameters.
-
-    Returns
-    -------
-    KinematicModel
-        With joint symbols ``q1 ... qn`` and ``p`` the origin of the last frame.
-
-    Examples
-    --------
-    >>> import sympy as sp
-    >>> L = sp.Symbol("L", positive=True)
-    >>> dh_model("1R", [DHRow(a=L)], [L]).p.T
-    Matrix([[L*cos(q1), L*sin(q1), 0]])
-    """
-    if not rows:
-        raise v.InvalidParameterError("rows", "needs at least one DH row")
-    rows, params = tuple(rows), tuple(params)
-    return KinematicModel(name, "".join(r.joint for r in rows), 3, [p.name for p in params],
-                          lambda: _dh_chain(rows, params))  # fmt: skip
-
-
-def _dh_chain(rows: Sequence[DHRow], params: Sequence[Any]) -> tuple[Any, Any, Any, Any]:
+def _dh_chain(rows: Sequence[tuple[Any, Any, Any, Any]], params: Sequence[Any]) -> tuple[Any, Any, Any, Any]:
+    """Revolute rows ``(alpha, a, d, theta offset)`` of symbolic parameters, by :func:`robotics_i.chain.dh_link`."""
     import sympy as sp
+
+    from .chain import dh_link
 
     q = sp.symbols(f"q1:{len(rows) + 1}", real=True)
     T = sp.eye(4)
     origins = [sp.zeros(3, 1)]
-    for qi, row in zip(q, rows, strict=True):
-        if row.joint == "R":
-            T = T * dh_transform(row.alpha, row.a, row.d, qi + sp.sympify(row.theta))
-        else:
-            T = T * dh_transform(row.alpha, row.a, qi + sp.sympify(row.d), row.theta)
+    for qi, (alpha, a, d, theta) in zip(q, rows, strict=True):
+        T = T * dh_link("standard", alpha, a, d, qi + theta)
         origins.append(sp.simplify(T[:3, 3]))
     return tuple(q), tuple(params), origins[-1], sp.Matrix.hstack(*origins)
 
@@ -549,7 +473,7 @@ def _planar_2r_build() -> tuple[Any, Any, Any, Any]:
     import sympy as sp
 
     l1, l2 = sp.symbols("l1 l2", positive=True)
-    q, params, p, origins = _dh_chain([DHRow(a=l1), DHRow(a=l2)], [l1, l2])
+    q, params, p, origins = _dh_chain([(0, l1, 0, 0), (0, l2, 0, 0)], [l1, l2])
     return q, params, p[:2, 0], origins[:2, :]
 
 
@@ -566,8 +490,7 @@ def _anthropomorphic_build() -> tuple[Any, Any, Any, Any]:
 
     a2, a3 = sp.symbols("a2 a3", positive=True)
     d1 = sp.Symbol("d1", real=True)
-    rows = [DHRow(alpha=sp.pi / 2, d=d1), DHRow(a=a2), DHRow(a=a3)]
-    return _dh_chain(rows, [a2, a3, d1])
+    return _dh_chain([(sp.pi / 2, 0, d1, 0), (0, a2, 0, 0), (0, a3, 0, 0)], [a2, a3, d1])
 
 
 @functools.cache

@@ -368,7 +368,7 @@ def singularity_figure(res: Ex3Result) -> Figure:
     a1.plot(run.t, (a2 + a3) - run.reach, color=_ORANGE, label="to outer reach [m]")
     a1.plot(run.t, run.reach - abs(a2 - a3), color=_GREEN, label="to inner reach [m]")
     a1.axhline(0, color=_GREY, lw=0.8)
-    a1.set(title="distance from singularities")
+    a1.set(ylabel="[m], [m³]", title="distance from singularities")
     a1.legend(fontsize=10, ncols=2)
     for i, col in enumerate((_BLUE, _RED, _GREEN)):
         a2x.plot(run.t, run.qdot[:, i], color=col, label=rf"$\dot\theta_{i + 1}$")

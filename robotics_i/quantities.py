@@ -178,7 +178,7 @@ def _jsonable(x: Any, factor: float = 1.0) -> Any:
         return [_jsonable(val, factor) for val in x]
     if isinstance(x, int | np.integer):
         return int(x)
-    y = float(x) * factor
+    y = float(x) * factor + 0.0  # no -0.0
     if not math.isfinite(y):
         raise ValueError(f"a result is not a finite number ({y!r})")
     return y
@@ -443,4 +443,45 @@ EX3 = Table("ex3", [
 ])  # fmt: skip
 
 #: The tables by exercise.
+
+
+def _joint_text(r: Any) -> str:
+    units = ["m" if t == "P" else "rad" for t in r.chain.joint_types]
+    return "(" + ", ".join(f"{x:.6g} {u}" for x, u in zip(r.q, units, strict=True)) + ")"
+
+
+def _matrix_rows(label: str, get: Callable[[Any], Any]) -> Callable[[Any], list[tuple[str, str]]]:
+    def rows(r: Any) -> list[tuple[str, str]]:
+        M = np.asarray(get(r), dtype=float)
+        m = _scale(M)
+        w = max(len(_num(x, 4, m)) for x in M.flat)
+        return [(label if i == 0 else "", "[" + "  ".join(f"{_num(x, 4, m):>{w}}" for x in row) + "]")
+                for i, row in enumerate(M)]  # fmt: skip
+
+    return rows
+
+
+def _det_text(r: Any) -> list[tuple[str, str]]:
+    if r.det_J is None:
+        return [("det J_p", f"none (J_p is 3 x {r.chain.n})")]
+    k = r.chain.joint_types.count("R")
+    return [("det J_p", f"{r.det_J:.6g}" + (f" m^{k}" if k > 1 else " m" if k == 1 else ""))]
+
+
+#: One configuration of any arm (``robotics-i kinematics``): a :class:`robotics_i.chain.ChainState`.
+KINEMATICS = Table("kinematics", [
+    Quantity("name", "arm", lambda r: r.chain.name, kind="text"),
+    Quantity("joint_types", "joints", lambda r: r.chain.joint_types, kind="text"),
+    Quantity("q", "q", lambda r: r.q, kind="records", json_get=lambda r: r.q, rows=lambda r: [("q", _joint_text(r))]),
+    Quantity("T", "T(q)", lambda r: r.T, kind="records", json_get=lambda r: r.T,
+             rows=_matrix_rows("T(q) (m)", lambda r: r.T)),
+    Quantity("p", "p(q)", lambda r: r.p, "m", kind="vector", decimals=6),
+    Quantity("J", "J(q)", lambda r: r.J, kind="records", json_get=lambda r: r.J,
+             rows=_matrix_rows("J(q) (v rows; omega rows)", lambda r: r.J)),
+    Quantity("J_ee", "J in the end-effector frame", lambda r: r.J_ee, kind="records", json_get=lambda r: r.J_ee,
+             rows=_matrix_rows("J_ee(q)", lambda r: r.J_ee)),
+    Quantity("det_J", "det J_p", lambda r: r.det_J, kind="records", json_get=lambda r: r.det_J, rows=_det_text),
+    Quantity("singular", "singular", lambda r: r.singular, kind="flag"),
+])  # fmt: skip
+
 TABLES: dict[str, Table] = {"ex1": EX1, "ex2": EX2, "ex3": EX3}

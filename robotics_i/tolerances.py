@@ -14,13 +14,17 @@ Examples
 from __future__ import annotations
 
 __all__ = [
+    "ANGLE_SNAP_TOL",
     "ANSWER_REL",
+    "ENTRY_SNAP_TOL",
     "EXACT_REL",
+    "FIDELITY_REL",
     "MAGNITUDE",
     "MAX_PULSES",
     "MAX_STIFFNESS",
     "MOTION_REL",
     "REST_REL",
+    "ROTATION_TOL",
     "SHARE_TOL",
     "SINGULAR_REL",
     "TIE_REL",
@@ -50,6 +54,17 @@ MAX_STIFFNESS: float = 1e10
 #: this, or when its distance from the axis of joint 1 is at most this fraction of the arm's size. Scale-free.
 SINGULAR_REL: float = 1e-9
 
+#: A DH angle (rad) of an arm file this close to a multiple of pi/12 is taken as that exact multiple, so
+#: that ``cos(-pi/2)`` is exactly 0 in the symbolic kinematics (:mod:`robotics_i.chain`).
+ANGLE_SNAP_TOL: float = 1e-12
+
+#: A base or tool entry this close to an integer is taken as that integer (rounding noise such as
+#: ``cos(pi/2) = 6e-17``; a deliberate 1e-12 is kept).
+ENTRY_SNAP_TOL: float = 1e-15
+
+#: Largest ``|R^T R - I|`` entry accepted for the rotation part of an arm's ``base`` and ``tool``.
+ROTATION_TOL: float = 1e-9
+
 #: Two candidate answers whose lengths (or angles) differ by at most this fraction are a tie; a point is on
 #: a boundary when its distance from it is at most this fraction of the workspace's outer radius.
 TIE_REL: float = 1e-9
@@ -75,6 +90,11 @@ REST_REL: float = 1e-9
 #: fraction of the arm's size for a prismatic one. Far above the integrator's error (about 1e-10), far
 #: below any motion a task asks for; independent of time scaling (the excursion is a distance in joint space).
 MOTION_REL: float = 1e-6
+
+#: For an arm given as a chain, whose closed loop is integrated numerically: the integrated error may
+#: differ from the exact ``exp(-K t) e(0)`` by at most this fraction of the arm's size (the integrator's
+#: tolerances are about 1e-10; a motion that grazes a singularity degrades it and is refused).
+FIDELITY_REL: float = 1e-6
 
 # --------------------------------------------------------------------------- checking answers
 

@@ -9,12 +9,10 @@ from hypothesis import strategies as st
 from robotics_i._validate import InvalidParameterError
 from robotics_i.kinematics import (
     Arm,
-    DHRow,
     SingularConfigurationError,
     UnreachablePointError,
     anthropomorphic_arm,
     anthropomorphic_inverse,
-    dh_model,
     exact_increment,
     is_singular,
     planar_2r_arm,
@@ -58,10 +56,10 @@ def test_anthropomorphic_jacobian_and_det_match_numerics(a2, a3, q):
     assert arm.det_J(q) == pytest.approx(np.linalg.det(J), abs=1e-9)
 
 
-def test_generic_dh_chain_with_a_prismatic_joint():
-    L = sp.Symbol("L", positive=True)
-    model = dh_model("RPR", [DHRow(alpha=sp.pi / 2), DHRow(joint="P"), DHRow(a=L)], [L])
-    arm = Arm(model, (0.7,))
+def test_a_chain_as_an_arm_has_the_analytic_jacobian():
+    from robotics_i.chain import Joint, SerialChain
+
+    arm = SerialChain("RPR", "standard", [Joint("R", alpha=np.pi / 2), Joint("P"), Joint("R", a=0.7)]).position_arm()
     rng = np.random.default_rng(0)
     for q in rng.uniform(-2, 2, size=(20, 3)):
         assert np.allclose(arm.J(q), fd_jacobian(arm, q), atol=1e-6)
@@ -182,8 +180,6 @@ def test_singular_configuration_raises_instead_of_inf():
         (lambda: anthropomorphic_inverse([1, 0, 0], planar_2r_arm(1, 1)), "arm"),
         (lambda: anthropomorphic_inverse([1, 0, 0], anthropomorphic_arm(1, 1), elbow="left"), "elbow"),
         (lambda: anthropomorphic_inverse([1, 0, 0], anthropomorphic_arm(1, 1), shoulder=1), "shoulder"),
-        (lambda: DHRow(joint="X"), "joint"),
-        (lambda: dh_model("empty", [], []), "rows"),
         (lambda: Arm(planar_2r_arm(1, 1).model, (1.0,)), "values"),
     ],
 )

@@ -4,12 +4,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import numpy as np
 import pytest
 from matplotlib import pyplot as plt
 
 from robotics_i import plots
 from robotics_i._validate import InvalidParameterError
-from robotics_i.animate import arm3d_animation, rp_animation, to_html
+from robotics_i.animate import PLAYER, arm3d_animation, rp_animation
 from robotics_i.control import simulate_discrete
 from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
 
@@ -55,11 +56,26 @@ def test_linearisation_figure_checks_its_scales(results):
         plots.linearisation_figure(results[0], scales=[1.0, -2.0])
 
 
-def test_animations_are_self_contained_html(results):
+def _payload(html):
+    import json
+    import re
+
+    return json.loads(re.search(r'<script type="application/json">(.*?)</script>', html, re.S).group(1))
+
+
+def test_animations_carry_the_motion_itself_and_need_no_network(results):
     before = len(plt.get_fignums())
-    html = to_html(rp_animation(results[1], frames=4))
-    assert len(plt.get_fignums()) == before  # to_html closes the animation's figure
-    assert html.count("data:image/png;base64,") == 4 or "frames[3]" in html
-    assert "font-awesome" not in html and "https://" not in html and "Next frame" in html
-    html3 = to_html(arm3d_animation(results[2], frames=3))
-    assert "frames[2]" in html3 and "https://" not in html3
+    html = rp_animation(results[1])
+    assert len(plt.get_fignums()) == before  # no matplotlib figure is left open
+    assert html.startswith(PLAYER) and "<canvas" in html and 'role="img"' in html and "aria-label=" in html
+    assert "https://" not in html and "http://" not in html
+    d = _payload(html)
+    assert len(d["t"]) == len(d["links"]) == len(d["marks"]) == len(d["text"]) >= 20
+    assert d["t"][-1] == pytest.approx(results[1].timing.T, abs=1e-5)
+    # the traced point starts at A and ends at B, on the straight segment
+    seg = results[1].segment
+    np.testing.assert_allclose(d["trace"][0], seg.A, atol=1e-4)
+    np.testing.assert_allclose(d["trace"][-1], seg.B, atol=1e-4)
+    d3 = _payload(arm3d_animation(results[2]))
+    assert len(d3["t"]) == len(d3["links"]) and d3["t"][-1] == pytest.approx(results[2].traj.profile.T, abs=1e-5)
+    assert len(d3["links"][0][0]["pts"]) == results[2].arm.link_points(results[2].q0).shape[0]

@@ -8,14 +8,16 @@ import pytest
 from robotics_i._validate import InvalidParameterError
 from robotics_i.cli import main
 from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
-from robotics_i.variants import EXERCISES, data_markdown, first_seed, solution_markdown, variant
+from robotics_i.pages import data_markdown, solution_markdown
+from robotics_i.variants import EXERCISES, first_seed, variant
 
 
 @pytest.mark.parametrize("exercise", EXERCISES)
 def test_same_seed_same_variant_different_seed_different_data(exercise):
     a, b, c = variant(exercise, 5), variant(exercise, 5), variant(exercise, 6)
     assert a.data == b.data and a.data != c.data
-    assert "|" in data_markdown(a) and "|" in solution_markdown(a)
+    assert "|" in data_markdown(a.data) and "|" in solution_markdown(exercise, a.result)
+    assert data_markdown(a.data) != data_markdown(c.data)
 
 
 def test_variants_are_solved_by_the_general_solvers():

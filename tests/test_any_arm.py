@@ -1,0 +1,281 @@
+"""Exercises 1 and 3 on any arm, and ``robotics-i kinematics``: arm files on the command line and in the API.
+
+The exam's arms written as files must give the exam's answers to the last digit; any other arm goes the
+general way (the chain's kinematics, the closed loop integrated with its regularity watched), which is
+checked against the exact route where both apply, against brute force, and by metamorphic properties.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import budget
+from hypothesis import assume, given
+from hypothesis import strategies as st
+
+from robotics_i._validate import InvalidParameterError
+from robotics_i.armfile import load_arm
+from robotics_i.chain import Joint, SerialChain
+from robotics_i.cli import main
+from robotics_i.exam import EX1, EX3
+from robotics_i.exercises import solve_ex1, solve_ex3
+from robotics_i.kinematics import SingularConfigurationError, anthropomorphic_arm
+from robotics_i.tolerances import SINGULAR_REL
+
+ARMS = Path(__file__).resolve().parent.parent / "arms"
+#: The same numbers through the integrator (rtol 1e-10) and through the exact closed-form route.
+INTEGRATED_REL = 1e-7
+
+
+def cli(capsys, *argv):
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as exc:
+        code = exc.code
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+# ------------------------------------------------------------------ the exam's arms as files
+
+
+@pytest.mark.parametrize("exercise, arm", [("ex1", "planar_2r"), ("ex3", "anthropomorphic_3r")])
+@pytest.mark.parametrize("fmt", [(), ("--json",)])
+def test_exam_arm_files_give_the_exam_answers_to_the_last_digit(capsys, exercise, arm, fmt):
+    code0, ref, _ = cli(capsys, "solve", exercise, *fmt)
+    code1, out, err = cli(capsys, "solve", exercise, "--arm", ARMS / f"{arm}.toml", *fmt)
+    assert code0 == code1 == 0 and err == ""
+    assert out == ref
+
+
+def test_the_general_route_agrees_with_the_exact_one_on_the_exam(capsys):
+    """The modified-DH file is the same arm written otherwise: it takes the general (integrated) route."""
+    exact = solve_ex3()
+    general = solve_ex3(arm=load_arm(ARMS / "anthropomorphic_3r_modified.toml"))
+    assert general.regularity.path_dist_z0 is None  # it did take the general route
+    assert exact.k_min[0] is None and general.k_min[0] is None and exact.k_min[2] is None
+    assert general.k_min[1] == pytest.approx(exact.k_min[1], rel=INTEGRATED_REL)
+    assert general.traj.profile.T == pytest.approx(exact.traj.profile.T, rel=1e-12)
+    assert general.joints_move == exact.joints_move
+    assert general.joints_at_rest_at_start == exact.joints_at_rest_at_start
+    assert general.meets_requirement and exact.meets_requirement
+    assert general.e_ratio_after_deadline == pytest.approx(exact.e_ratio_after_deadline, rel=INTEGRATED_REL)
+    np.testing.assert_allclose(general.run.q, exact.run.q, atol=1e-7)
+
+
+def test_a_file_that_is_the_anthropomorphic_arm_gives_its_lengths_to_the_data():
+    text = (ARMS / "anthropomorphic_3r.toml").read_text().replace("a = 1.5", "a = 1.2")
+    from robotics_i.armfile import parse_arm
+
+    res = solve_ex3(replace(EX3, A=(0.0, -1.8, 0.5), B=(1.0, -0.5, 0.5)), arm=parse_arm(text))
+    assert (res.data.a2, res.data.a3) == (1.2, 1.0)
+    assert res.arm.values[:2] == (1.2, 1.0)
+
+
+# ------------------------------------------------------------------ exercise 1 on any arm
+
+
+def brute_force_worst(arm, q, r, n_random=4000, seed=0):
+    """Largest |J dq| over random points of the box and all its corners (the corners must win)."""
+    rng = np.random.default_rng(seed)
+    J = arm.J(q)
+    inside = rng.uniform(-1, 1, size=(n_random, len(r))) * r
+    corners = np.array(np.meshgrid(*[[-1, 1]] * len(r))).reshape(len(r), -1).T * r
+    return np.linalg.norm(inside @ J.T, axis=1).max(), np.linalg.norm(corners @ J.T, axis=1).max()
+
+
+@pytest.mark.parametrize("name, pulses", [("anthropomorphic_3r", (8192, 4096, 2048)),
+                                          ("panda_modified", (4096,) * 7)])  # fmt: skip
+def test_ex1_on_a_spatial_arm_is_the_exact_worst_corner(name, pulses):
+    chain = load_arm(ARMS / f"{name}.toml")
+    q = np.linspace(0.2, 1.1, chain.n)
+    res = solve_ex1(replace(EX1, pulses=pulses, theta_hat=tuple(q)), arm=chain)
+    inside, corners = brute_force_worst(res.arm, q, 2 * np.pi / np.array(pulses))
+    assert res.uncertainty.max_norm == pytest.approx(corners, rel=1e-12)
+    assert inside <= res.uncertainty.max_norm * (1 + 1e-12)
+    assert res.arm.model.m == 3 and res.uncertainty.J.shape == (3, chain.n)
+    assert (res.relative_det_J is None) == (chain.n != 3)
+
+
+def test_ex1_ties_between_worst_corners_are_not_reported_as_one_sign():
+    """The anthropomorphic arm's first column is orthogonal to the others: (+ + +) and (+ - -) tie."""
+    chain = load_arm(ARMS / "anthropomorphic_3r.toml")
+    res = solve_ex1(replace(EX1, pulses=(8192, 4096, 4096), theta_hat=(0.2, 0.3, 0.5)), arm=chain)
+    worst = [c.signs for c in res.uncertainty.corners if c.norm >= res.uncertainty.max_norm * (1 - 1e-9)]
+    assert any(len(set(s)) > 1 for s in worst)
+    assert res.worst_same_signs is False
+
+
+def test_ex1_refuses_a_prismatic_joint_and_a_wrong_count():
+    with pytest.raises(InvalidParameterError, match=r"arm: .*joint 3 .* is prismatic"):
+        solve_ex1(replace(EX1, pulses=(1,) * 6, theta_hat=(0.0,) * 6), arm=load_arm(ARMS / "stanford.toml"))
+    arm3 = load_arm(ARMS / "anthropomorphic_3r.toml")
+    with pytest.raises(InvalidParameterError, match="theta_hat: must be 3 real numbers"):
+        solve_ex1(arm=arm3)
+    with pytest.raises(InvalidParameterError, match="pulses: needs 3 pulse counts"):
+        solve_ex1(replace(EX1, theta_hat=(0.1, 0.2, 0.3)), arm=arm3)
+    with pytest.raises(InvalidParameterError, match="arm: exercise 1 takes a SerialChain"):
+        solve_ex1(arm="arms/planar_2r.toml")  # type: ignore[arg-type]
+
+
+# ------------------------------------------------------------------ exercise 3 on any arm
+
+
+def stanford_positioning() -> SerialChain:
+    st_arm = load_arm(ARMS / "stanford.toml")
+    return SerialChain("Stanford arm, wrist centre", st_arm.convention, st_arm.joints[:3], base=st_arm.base)
+
+
+def small_task(chain: SerialChain, q0, offset, step, v=0.2, a=0.5):
+    p0 = chain.p(q0)
+    A = p0 + np.asarray(offset)
+    return replace(EX3, A=tuple(A), B=tuple(A + np.asarray(step)), theta0=tuple(q0), v_max=v, a_max=a)
+
+
+def test_ex3_on_the_stanford_arm_meets_its_requirement_exactly():
+    chain = stanford_positioning()
+    data = small_task(chain, [0.3, 1.2, 0.6], [0.05, 0.02, -0.03], [0.1, 0.2, -0.1])
+    with budget():
+        res = solve_ex3(data, arm=chain)
+    # the error decays as exp(-k t) on every axis: at the deadline it is exactly the fraction
+    assert res.e_ratio_at_deadline == pytest.approx(data.fraction, rel=INTEGRATED_REL)
+    assert res.meets_requirement and all(res.joints_move)
+    assert res.regularity.relative_margin > SINGULAR_REL
+    # the joints reproduce the commanded Cartesian motion
+    np.testing.assert_allclose(res.arm.p(res.run.q), res.run.p_d - res.run.e, atol=1e-12)
+
+
+def test_ex3_general_route_refuses_a_motion_through_a_singularity_quickly():
+    """Zero initial error and a path across the axis of joint 1: the motion is singular there."""
+    chain = load_arm(ARMS / "anthropomorphic_3r_modified.toml")
+    q0 = np.array([-3 * np.pi / 4, 0.3, 1.0])
+    A = chain.p(q0)
+    B = np.array([-A[0], -A[1], A[2]])
+    data = replace(EX3, A=tuple(A), B=tuple(B), theta0=tuple(q0))
+    with budget(), pytest.raises(SingularConfigurationError) as info:
+        solve_ex3(data, arm=chain)
+    assert info.value.parameter == "theta0" and "singular configuration at t =" in str(info.value)
+
+
+def test_ex3_refuses_arms_it_cannot_control():
+    with pytest.raises(InvalidParameterError, match=r"arm: exercise 3 .* 6 joints"):
+        solve_ex3(arm=load_arm(ARMS / "stanford.toml"))
+    with pytest.raises(InvalidParameterError, match="moves in a plane"):
+        solve_ex3(arm=SerialChain("3R planar", "standard", [Joint("R", a=1.0)] * 3))
+    chain = stanford_positioning()
+    with pytest.raises(SingularConfigurationError, match="theta0: the initial configuration is singular"):
+        solve_ex3(small_task(chain, [0.3, 0.0, 0.6], [0.05, 0, 0], [0.1, 0, 0]), arm=chain)  # sin q2 = 0
+
+
+def random_chain(draw) -> SerialChain:
+    types = draw(st.sampled_from(["RRR", "RRP", "RPR", "PRR"]))
+    joints = []
+    for t in types:
+        joints.append(Joint(t, a=draw(st.floats(0.0, 1.0)), d=draw(st.floats(-0.5, 0.5)),
+                            alpha=draw(st.sampled_from([-np.pi / 2, np.pi / 2, 0.0, 0.7])),
+                            theta=draw(st.floats(-np.pi, np.pi)), flip=draw(st.booleans())))  # fmt: skip
+    return SerialChain("random", draw(st.sampled_from(["standard", "modified"])), joints)
+
+
+@st.composite
+def chain_tasks(draw):
+    chain = random_chain(draw)
+    q0 = np.array(draw(st.lists(st.floats(-2.0, 2.0), min_size=3, max_size=3)))
+    scale = max(chain.size(), 0.1)
+    offset = np.array(draw(st.lists(st.floats(-0.05, 0.05), min_size=3, max_size=3))) * scale
+    step = np.array(draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3))) * scale
+    return chain, q0, offset, step
+
+
+@given(chain_tasks(), st.floats(0.5, 4.0))
+def test_ex3_on_random_arms_answers_right_or_refuses_and_scales(task, c):
+    """Any 3-joint arm: an answer whose error decay is exact, or a clear refusal, within the time budget;
+    and the same task on the arm scaled by ``c`` (lengths, path, speeds) gives the same gains and times."""
+    chain, q0, offset, step = task
+    assume(np.linalg.norm(step) > 1e-3 * max(chain.size(), 0.1))
+    data = small_task(chain, q0, offset, step, v=0.2 * chain.size() + 0.01, a=0.5 * chain.size() + 0.02)
+    try:
+        with budget():
+            res = solve_ex3(data, arm=chain)
+    except (SingularConfigurationError, InvalidParameterError) as exc:
+        assert str(exc).split(":")[0] in ("theta0", "A", "B", "A, B", "arm")
+        return
+    if res.e_ratio_at_deadline is not None:
+        assert res.e_ratio_at_deadline == pytest.approx(data.fraction, rel=1e-6)
+    np.testing.assert_allclose(res.arm.p(res.run.q), res.run.p_d - res.run.e, atol=1e-12 * chain.size())
+    # scaled copy: every length times c (prismatic joint values too), speeds and accelerations times c
+    scaled = SerialChain("scaled", chain.convention,
+                         [replace(j, a=j.a * c, d=j.d * c) for j in chain.joints])  # fmt: skip
+    q0s = np.array([q * c if t == "P" else q for q, t in zip(q0, chain.joint_types, strict=True)])
+    data_s = replace(data, A=tuple(np.multiply(data.A, c)), B=tuple(np.multiply(data.B, c)), theta0=tuple(q0s),
+                     v_max=data.v_max * c, a_max=data.a_max * c)  # fmt: skip
+    with budget():
+        res_s = solve_ex3(data_s, arm=scaled)
+    assert res_s.traj.profile.T == pytest.approx(res.traj.profile.T, rel=1e-9)
+    for k, ks in zip(res.k_min, res_s.k_min, strict=True):
+        assert (k is None) == (ks is None) and (k is None or ks == pytest.approx(k, rel=1e-6))
+    assert res_s.joints_move == res.joints_move
+
+
+# ------------------------------------------------------------------ robotics-i kinematics
+
+
+def test_kinematics_json_is_the_chains(capsys):
+    chain = load_arm(ARMS / "stanford.toml")
+    q = [0.1, -0.4, 0.3, 0.7, -1.1, 2.0]
+    code, out, err = cli(capsys, "kinematics", ARMS / "stanford.toml", "--q", *q, "--json")
+    d = json.loads(out)
+    assert code == 0 and err == ""
+    np.testing.assert_allclose(d["T"], chain.T(q), atol=1e-15)
+    np.testing.assert_allclose(d["J"], chain.J(q), atol=1e-15)
+    assert np.shape(d["J"]) == (6, 6) and d["p"] == pytest.approx(chain.p(q).tolist(), abs=1e-15)
+    assert d["det_J"] is None and d["singular"] is False and d["joint_types"] == "RRPRRR"
+
+
+def test_kinematics_of_the_exam_arm_matches_the_exam_model(capsys):
+    q = [0.3, -0.7, 1.9]
+    code, out, _ = cli(capsys, "kinematics", ARMS / "anthropomorphic_3r.toml", "--q", *q, "--json")
+    assert code == 0
+    d = json.loads(out)
+    exam = anthropomorphic_arm(1.5, 1.0)
+    np.testing.assert_allclose(d["p"], exam.p(q), atol=1e-15)
+    np.testing.assert_allclose(np.array(d["J"])[:3], exam.J(q), atol=1e-15)
+    assert d["det_J"] == pytest.approx(float(exam.det_J(q)), rel=1e-12)
+
+
+def test_kinematics_degrees_and_singular_flag(capsys):
+    _, out, _ = cli(capsys, "kinematics", ARMS / "planar_rp.toml", "--q", "90", "1.5", "--q-deg", "--json")
+    d = json.loads(out)
+    assert d["q"] == pytest.approx([np.pi / 2, 1.5]) and d["p"] == pytest.approx([0.0, 1.5, 0.0], abs=1e-15)
+    _, out, _ = cli(capsys, "kinematics", ARMS / "planar_2r.toml", "--q", "0.3", "0", "--json")
+    assert json.loads(out)["singular"] is True  # stretched elbow
+    code, out, _ = cli(capsys, "kinematics", ARMS / "planar_2r.toml", "--q", "0.3", "0")
+    assert code == 0 and "singular" in out and "T(q)" in out and "[" in out
+
+
+@pytest.mark.parametrize("argv, message", [
+    (("kinematics", ARMS / "stanford.toml", "--q", "0", "0"), "argument --q: needs 6 values"),
+    (("kinematics", "/no/such/arm.toml", "--q", "0"), "cannot read the file"),
+    (("solve", "ex1", "--arm", ARMS / "planar_2r.toml", "--l1", "0.2"), "argument --l1: cannot be used with --arm"),
+    (("solve", "ex3", "--arm", ARMS / "planar_2r.toml", "--a2", "2"), "argument --a2: cannot be used with --arm"),
+    (("solve", "ex1", "--arm", ARMS / "anthropomorphic_3r.toml"), "argument --pulses: needs 3 values"),
+    (("solve", "ex1", "--arm", ARMS / "stanford.toml", "--pulses", *["9"] * 6, "--theta-deg", *["0"] * 6),
+     "argument --arm: exercise 1 reads rotary encoders"),
+    (("solve", "ex3", "--arm", ARMS / "panda_modified.toml"), "argument --arm: exercise 3 controls"),
+    (("solve", "ex1", "--pulses", "8192"), "argument --pulses: needs 2 values"),
+])  # fmt: skip
+def test_bad_arm_input_is_one_line_and_exit_2(capsys, tmp_path, argv, message):
+    code, out, err = cli(capsys, *argv)
+    assert code == 2 and out == ""
+    assert message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_a_bad_arm_file_names_its_key(capsys, tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\nconvention = "standard"\n[[joints]]\ntype = "R"\nalpha = "ninety"\n')
+    code, _, err = cli(capsys, "solve", "ex3", "--arm", bad)
+    assert code == 2 and "joints[1].alpha" in err and err.count("\n") == 1
