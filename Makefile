@@ -8,6 +8,10 @@ JB_FLAGS := -W -n --keep-going
 
 .PHONY: book test lint browser-deps bench lab lock clean
 
+# Set up .venv under a lock: two `make` started together with a stale stamp would both install into it.
+# The second one waits, then its own make (LOCKED=1) finds the stamp fresh and installs nothing.
+VENV_LOCK := .venv.lock
+ifdef LOCKED
 $(STAMP): requirements/lock.txt pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check "$$(grep '^pip==' requirements/lock.txt)"
@@ -15,11 +19,21 @@ $(STAMP): requirements/lock.txt pyproject.toml
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	$(BIN)/python -m ipykernel install --sys-prefix --name python3 >/dev/null
 	touch $(STAMP)
+else
+$(STAMP): requirements/lock.txt pyproject.toml
+	flock $(VENV_LOCK) $(MAKE) --no-print-directory $(STAMP) LOCKED=1
+endif
 
 ## Build the HTML book into _build/html (notebooks executed; warnings are errors).
+## One build at a time per book folder: a second `make book` waits for the first (flock on
+## $(BOOK_DIR)/.book.lock), since both would write the same _build/. Builds of other checkouts run
+## alongside: their kernels listen on Unix sockets, not TCP ports (_ext/book_kernels.py).
+BOOK_DIR ?= .
+BOOK_LOCK = $(BOOK_DIR)/.book.lock
 book: $(STAMP)
-	$(BIN)/jupyter-book build . $(JB_FLAGS)
-	@echo "Book: $(CURDIR)/_build/html/index.html"
+	@flock -n $(BOOK_LOCK) true || echo "make book: another build of $(abspath $(BOOK_DIR)) is running; waiting for it"
+	flock $(BOOK_LOCK) $(BIN)/jupyter-book build $(BOOK_DIR) $(JB_FLAGS)
+	@echo "Book: $(abspath $(BOOK_DIR))/_build/html/index.html"
 
 ## Headless Chromium for the offline browser test (Debian package).
 browser-deps:
@@ -52,4 +66,4 @@ lock:
 	mv requirements/lock.tmp requirements/lock.txt
 
 clean:
-	rm -rf _build .venv .pytest_cache .hypothesis
+	rm -rf _build .venv .pytest_cache .hypothesis .book.lock .venv.lock

@@ -31,13 +31,26 @@ latex:
     targetname: book.tex
 
 sphinx:
+  local_extensions:                 # the names are also in `extensions` below (that list replaces Jupyter Book's)
+    mathjax_components: _ext        # MathJax: the loader and the components the book uses
+    book_kernels: _ext              # nbclient: no Output-widget echo (the stall), kernels over IPC
   config:
     # Jupyter Book's default extensions without sphinx_thebe (it writes a CDN address into every page)
     # and without intersphinx (no inventories offline), then ours; sphinx-mathjax-offline serves
     # MathJax 3 from _static so that formulas render with no network.
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx_design, sphinx_book_theme,
-                 sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx_exercise, sphinx-mathjax-offline]
+                 sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx_exercise, sphinx-mathjax-offline,
+                 mathjax_components, book_kernels]   # _ext/, on sys.path through local_extensions
+    # Page weight (every page <= 3 MB with what it loads; `benchmarks/page_weight.py` measures it).
+    # _templates/layout.html drops the theme's 1.5 MB Font Awesome script (the icons come from the web
+    # font its stylesheet already declares). MathJax: its loader and only the components the book uses
+    # (TeX input with its default packages and autoload, e.g. \cancel on demand; CommonHTML output;
+    # hidden MathML for screen readers), instead of tex-chtml.js, which also bundles the 0.4 MB
+    # right-click menu: 0.76 MB instead of 1.16 MB; the fonts are fetched per glyph style as before.
+    templates_path: [_templates]
+    mathjax3_config:                # mathjax_path: mathjax/startup.js, set by _ext/mathjax_components.py
+      loader: {load: [input/tex, output/chtml, a11y/assistive-mml]}
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_ipywidgets_js: {}          # no widget manager from a CDN; the static pages show precomputed cases

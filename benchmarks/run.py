@@ -158,6 +158,10 @@ def bench_book() -> list[tuple[str, float, str, float, str]]:
     import nbformat
     from nbclient import NotebookClient
 
+    sys.path.insert(0, str(ROOT / "_ext"))
+    import book_kernels  # the build's kernel settings (no Output-widget stall, IPC), for a like-for-like floor
+
+    book_kernels.apply()
     jb = str(Path(sys.executable).with_name("jupyter-book"))
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp) / "repo"
