@@ -34,6 +34,7 @@ sphinx:
   local_extensions:                 # the names are also in `extensions` below (that list replaces Jupyter Book's)
     mathjax_components: _ext        # MathJax: the loader and the components the book uses
     book_kernels: _ext              # nbclient: no Output-widget echo (the stall), kernels over IPC
+    studycopy: _ext                 # study copies of the chapters for JupyterLab (download button, make lab)
   config:
     # Jupyter Book's default extensions without sphinx_thebe (it writes a CDN address into every page)
     # and without intersphinx (no inventories offline), then ours; sphinx-mathjax-offline serves
@@ -41,7 +42,7 @@ sphinx:
     extensions: [sphinx_togglebutton, sphinx_copybutton, myst_nb, jupyter_book, sphinx_comments,
                  sphinx_external_toc, sphinx_design, sphinx_book_theme,
                  sphinx.ext.autodoc, sphinx.ext.napoleon, sphinx_exercise, sphinx-mathjax-offline,
-                 mathjax_components, book_kernels]   # _ext/, on sys.path through local_extensions
+                 mathjax_components, book_kernels, studycopy]   # _ext/, on sys.path through local_extensions
     # Page weight (every page <= 3 MB with what it loads; `benchmarks/page_weight.py` measures it).
     # _templates/layout.html drops the theme's 1.5 MB Font Awesome script (the icons come from the web
     # font its stylesheet already declares). MathJax: its loader and only the components the book uses
@@ -51,6 +52,11 @@ sphinx:
     templates_path: [_templates]
     mathjax3_config:                # mathjax_path: mathjax/startup.js, set by _ext/mathjax_components.py
       loader: {load: [input/tex, output/chtml, a11y/assistive-mml]}
+      # myst-parser's classes (myst_update_mathjax: false below keeps these), plus formulas inside cell
+      # outputs (the answer boxes, the practice problems, the tables of results)
+      options: {ignoreHtmlClass: "tex2jax_ignore|mathjax_ignore|document",
+                processHtmlClass: "tex2jax_process|mathjax_process|math|output_area|cell_output"}
+    myst_update_mathjax: false
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_ipywidgets_js: {}          # no widget manager from a CDN; the static pages show precomputed cases
@@ -62,8 +68,9 @@ sphinx:
     html_show_copyright: false
     html_last_updated_fmt: ""
     autodoc_member_order: bysource
-    autodoc_typehints: description
-    autodoc_typehints_format: short
+    # the types are in the numpydoc Parameters; signatures without them stay readable at phone width
+    autodoc_typehints: none
+    autodoc_preserve_defaults: true
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     napoleon_use_rtype: false
@@ -71,5 +78,5 @@ sphinx:
     # "array_like, shape (n,)" or "{1, 2, 4}" are split by Sphinx into words that are not classes.
     nitpick_ignore_regex:
       - [py:class, "(numpy|np|sympy|sp|scipy|control|matplotlib|collections\\.abc|typing)\\..*"]
-      - [py:class, "(ArrayLike|NDArray|ndarray|array_like|callable|optional|sequence|sympy expression|StateSpace|Figure)"]
+      - [py:class, "(ArrayLike|NDArray|ndarray|array_like|callable|optional|sequence|sympy expression|StateSpace|Figure|pathlib\\.Path)"]
       - [py:class, "(shape|[Nnmk]|[0-9]+|\\{.*|.*\\}|\".*\")"]

@@ -2,11 +2,15 @@ format: jb-book
 root: book/index
 parts:
   - caption: The exam
+    numbered: true                  # chapters 1-4: figures and equations numbered per chapter (Figure 2.3, (3.1))
     chapters:
       - file: book/ex1_uncertainty
       - file: book/ex2_rp_timing
       - file: book/ex3_control
       - file: book/errata
+  - caption: Beyond the exam
+    chapters:
+      - file: book/any_arm
   - caption: Practice
     chapters:
       - file: book/variants_ex1

@@ -12,3 +12,22 @@
     if (mq.addEventListener) { mq.addEventListener("change", function (e) { if (e.matches) unfold(); }); }
   }
 })();
+
+// Scroll cues: a formula or table wider than its column scrolls in its own box; mark the sides that hide
+// more (robotics_i.css draws a shadow there). Re-checked when the page is laid out again.
+(function () {
+  var SEL = "div.math, .cell_output .output.text_latex, .table-wrapper, .cell_output table, section.practice table";
+  function mark(el) {
+    var more = el.scrollWidth - el.clientWidth > 1;
+    el.classList.toggle("robo-more-left", more && el.scrollLeft > 1);
+    el.classList.toggle("robo-more-right", more && el.scrollLeft + el.clientWidth < el.scrollWidth - 1);
+  }
+  function all() { document.querySelectorAll(SEL).forEach(mark); }
+  document.addEventListener("scroll", function (e) { if (e.target.matches && e.target.matches(SEL)) mark(e.target); }, true);
+  window.addEventListener("resize", all);
+  window.addEventListener("load", function () {
+    all();
+    if (window.MathJax && MathJax.startup && MathJax.startup.promise) MathJax.startup.promise.then(all);
+    setTimeout(all, 1500);
+  });
+})();

@@ -27,7 +27,7 @@ from .exercises import Ex2Result, Ex3Result
 
 __all__ = ["PLAYER", "arm3d_animation", "rp_animation"]
 
-#: The player (inlined once per page): draws ``data`` on the canvas of each ``.robo-anim`` element.
+#: The player (inlined once per page); draws ``data`` on the canvas of each ``.robo-anim`` element.
 PLAYER = r"""
 <style>
 .robo-anim{margin:1em 0;max-width:36em}

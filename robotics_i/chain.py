@@ -13,7 +13,7 @@ Its kinematics are derived once with sympy (:attr:`SerialChain.symbolic`, a :cla
 cached per chain): the pose ``T(q)``, the geometric Jacobian ``J(q)`` (6 x n, linear-velocity rows
 first) in the frame of ``T`` and in the end-effector frame, and for three joints the factored
 determinant of the position rows.  The numeric methods evaluate the *same* expressions through
-:func:`robotics_i._lambdify.vectorize` (``lambdify(cse=True)``), vectorised over any batch of
+``robotics_i._lambdify.vectorize`` (``lambdify(cse=True)``), vectorised over any batch of
 configurations of shape ``(..., n)`` (rad for revolute joints, m for prismatic ones).
 
 How constants enter the formulas, so that they read as in a textbook:
@@ -71,7 +71,7 @@ __all__ = [
     "dh_link",
 ]
 
-#: Default tolerance of :meth:`SerialChain.is_singular`: the package's :data:`~robotics_i.tolerances.SINGULAR_REL`.
+#: Default tolerance of :meth:`SerialChain.is_singular`; the package's :data:`~robotics_i.tolerances.SINGULAR_REL`.
 SINGULAR_TOL = SINGULAR_REL
 # Entries of the symbolic matrices are tidied only up to this many expanded terms (a cost bound).
 _TIDY_MAX_TERMS = 8
@@ -163,7 +163,7 @@ def _expanded_terms(e: sp.Expr) -> int:
 def _tidy(e: sp.Expr) -> sp.Expr:
     """A cheap tidy-up (unlike ``simplify``): expand, cancel ``sin^2 + cos^2``, fold ``cos a cos b - sin a sin b``.
 
-    Only for entries of at most :data:`_TIDY_MAX_TERMS` expanded terms; larger ones (wrists of 6- and
+    Only for entries of at most ``_TIDY_MAX_TERMS`` expanded terms; larger ones (wrists of 6- and
     7-joint arms) are left as products, which cost nothing to build and which ``cse`` compiles well.
     """
     if _expanded_terms(e) > _TIDY_MAX_TERMS:
@@ -292,7 +292,7 @@ class ChainExpressions:
     def det_J(self) -> sp.Expr:
         """``det`` of the position rows ``J_p = J[:3, :]`` (three joints only).
 
-        ``factor(simplify(det))`` when the expanded determinant has at most :data:`_DET_SIMPLIFY_MAX_TERMS`
+        ``factor(simplify(det))`` when the expanded determinant has at most ``_DET_SIMPLIFY_MAX_TERMS``
         terms (every arm of the exam, the first three joints of the Puma and the Stanford arm); beyond,
         ``simplify`` can take minutes, and the determinant is returned as computed (exact, unsimplified).
         """

@@ -413,7 +413,7 @@ def simulate(
     return _run(arm, law, traj, t, y)
 
 
-#: Most integrator steps :func:`simulate` takes while it watches the regularity: a regular motion needs a
+#: Most integrator steps :func:`simulate` takes while it watches the regularity; a regular motion needs a
 #: few hundred; a motion that creeps towards a singularity is stopped here instead of hanging.
 MAX_WATCHED_STEPS = 20_000
 

@@ -110,7 +110,7 @@ EX2 = Ex2Data()
 EX3 = Ex3Data()
 
 #: The exam's data of exercise 2 as exact numbers (sympy syntax, SI units and radians), for formulas shown
-#: exactly: the floats of :data:`EX2` are these, rounded.
+#: exactly: the floats of ``EX2`` are these, rounded.
 EX2_EXACT: dict[str, tuple[str, str]] = {"q1_range": ("0", "2*pi/3"), "q2_range": ("1/2", "1"), "V": ("2*pi/9", "3/2")}
 
 

@@ -3,7 +3,7 @@
 Each ``solve_exN`` takes data of the exam's kind (default: the exam's own, from :mod:`robotics_i.exam`)
 and returns a frozen result with everything the exercise asks for, the yes/no answers included, each
 computed once here with the named tolerances of :mod:`robotics_i.tolerances`.  Any data of the same kind
-gives an answer or a clear refusal: an :class:`~robotics_i._validate.InvalidParameterError` (or a
+gives an answer or a clear refusal: an ``InvalidParameterError`` (a ``ValueError``; or a
 :class:`~robotics_i.kinematics.SingularConfigurationError`) naming the datum that causes it.
 """
 
@@ -146,7 +146,7 @@ def solve_ex1(data: Ex1Data = EX1, *, arm: SerialChain | None = None) -> Ex1Resu
     return Ex1Result(data, model, u, all(len(set(c.signs)) == 1 for c in ties), rel)
 
 
-#: Most joints exercise 1 takes: its exact worst case visits the 2^n corners of the joint box.
+#: Most joints exercise 1 takes; its exact worst case visits the 2^n corners of the joint box.
 MAX_EX1_JOINTS = 16
 
 
@@ -616,7 +616,7 @@ def exact_run(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], q0: N
     elbow down or up) of ``q0``, which a regular motion never leaves, and the commands from
     ``qdot = J(q)^-1 (p_d_dot + K e)``.  No integration error; the same as
     :func:`~robotics_i.control.simulate` to its tolerance (a test compares them).  Valid for a motion that
-    :func:`_regularity` has found regular.
+    the regularity check of :func:`solve_ex3` has found regular.
 
     Examples
     --------

@@ -5,7 +5,7 @@ geometric parameter symbols), from which the analytic Jacobian ``J = df/dq``, fo
 factored determinant, and the exact increment ``f(q + dq) - f(q)`` (written without cancellation) are
 derived.  An :class:`Arm` is a model with numbers for its parameters; its methods evaluate the *same*
 expressions numerically, vectorised over any batch of configurations (shape ``(..., n)``).  The models
-named below are registered formulas (:mod:`robotics_i._lambdify`): their numeric code is generated once
+named below are registered formulas (``robotics_i._lambdify``): their numeric code is generated once
 from the sympy expressions, so evaluating them needs no symbolic work.
 
 Models provided (any other serial chain: :class:`robotics_i.chain.SerialChain`, whose

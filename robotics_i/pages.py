@@ -73,7 +73,7 @@ QUESTIONS = {
     "ex3": "Find $T$, the smallest gains, whether a singularity is met and whether all joints move.",
 }
 
-#: The quantities a worked solution shows, by exercise (keys of :data:`robotics_i.quantities.TABLES`).
+#: The quantities a worked solution shows, by exercise (keys of ``robotics_i.quantities.TABLES``).
 SOLUTION_KEYS = {
     "ex1": ["p_hat", "dtheta", "J", "worst_signs", "max_norm_mm", "max_norm_nonlinear_mm"],
     "ex2": ["A", "B", "L", "segment_family", "touch_point", "T", "limiting_joint", "saturated_fraction",

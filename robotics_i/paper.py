@@ -7,17 +7,24 @@ distribution and would not run the pages' answer boxes and animations; Jupyter B
 downloads its own browser, which cannot work offline.  Page numbers come from Chromium's page footer,
 the outline (bookmarks) from the headings.
 
-:func:`print_pdf` prints one HTML file; :func:`mathjax_dir` finds the offline MathJax that the book
-uses, for pages made outside the book (the exam sheets of ``robotics-i sheet``).
+:func:`print_pdf` prints one HTML file; :func:`book_pdf` prints the whole built book as one PDF (front
+page, contents with page numbers, every page of the table of contents in order); :func:`mathjax_dir` finds
+the offline MathJax that the book uses, for pages made outside the book (the exam sheets of ``robotics-i
+sheet``).  ``python -m robotics_i.paper _build/html _build/pdf/book.pdf`` is ``make pdf``.
 """
 
 from __future__ import annotations
 
+import html as _html
 import importlib.metadata
+import re
 import shutil
+import subprocess
+import sys
 from pathlib import Path
+from typing import Any
 
-__all__ = ["PaperError", "chromium", "mathjax_dir", "print_pdf"]
+__all__ = ["PaperError", "book_pdf", "chromium", "mathjax_dir", "pdf_pages_text", "print_pdf"]
 
 FOOTER = (
     '<div style="width:100%;font-size:8pt;color:#555;text-align:center;font-family:sans-serif">'
@@ -49,6 +56,14 @@ def mathjax_dir() -> Path:
     raise PaperError("typesetting formulas offline needs MathJax: pip install sphinx-mathjax-offline")
 
 
+_BROWSER_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+                 "--disable-component-update", "--disable-sync"]  # fmt: skip
+
+
+def _offline(page: Any) -> None:
+    page.route("**/*", lambda r: r.continue_() if r.request.url.startswith(("file:", "data:")) else r.abort())
+
+
 def print_pdf(html: Path, pdf: Path, *, title: str = "", footer: bool = True, timeout_s: float = 60.0) -> None:
     """Print ``html`` to ``pdf`` (A4) with headless Chromium, after MathJax and the page's scripts are done.
 
@@ -65,12 +80,10 @@ def print_pdf(html: Path, pdf: Path, *, title: str = "", footer: bool = True, ti
     except ImportError:  # pragma: no cover - playwright is in the test and book environments
         raise PaperError("printing to PDF needs Playwright: pip install playwright") from None
     exe = chromium()
-    args = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-            "--disable-component-update", "--disable-sync"]  # fmt: skip
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=exe, args=args)
+        browser = p.chromium.launch(executable_path=exe, args=_BROWSER_ARGS)
         page = browser.new_page()
-        page.route("**/*", lambda r: r.continue_() if r.request.url.startswith("file:") else r.abort())
+        _offline(page)
         page.goto(Path(html).resolve().as_uri(), wait_until="load", timeout=timeout_s * 1000)
         page.wait_for_function(
             "() => !window.MathJax || !MathJax.startup || (MathJax.startup.promise && "
@@ -89,3 +102,149 @@ def print_pdf(html: Path, pdf: Path, *, title: str = "", footer: bool = True, ti
                  footer_template=FOOTER.replace('<span class="title"></span>', title) if title else FOOTER,
                  margin={"top": "16mm", "bottom": "18mm", "left": "15mm", "right": "15mm"})  # fmt: skip
         browser.close()
+
+
+def pdf_pages_text(pdf: Path) -> list[str]:
+    """The text of each page of ``pdf`` (poppler's ``pdftotext``), or :class:`PaperError` if it is missing."""
+    exe = shutil.which("pdftotext")
+    if exe is None:
+        raise PaperError("reading a PDF's text needs poppler: install it (Debian: apt-get install poppler-utils)")
+    out = subprocess.run([exe, "-layout", str(pdf), "-"], capture_output=True, text=True, check=True).stdout
+    return out.split("\f")[:-1] if out.endswith("\f") else out.split("\f")
+
+
+_ID = re.compile(r'(\sid=")([^"]+)(")')
+_HREF = re.compile(r'(\shref=")([^"#]*)(#[^"]*)?(")')
+_SVG_REF = re.compile(r'(xlink:href="#|url\(#)([^")]+)')
+
+
+def _rebase(article: str, k: int, order: dict[str, int]) -> str:
+    """One page's article for the combined document: ids prefixed ``c{k}-``, links to pages of the book
+    turned into links inside the document, other links to files dropped to plain text targets."""
+
+    def href(m: re.Match[str]) -> str:
+        page, frag = m.group(2), (m.group(3) or "")[1:]
+        if page == "" and frag:
+            return f"{m.group(1)}#c{k}-{frag}{m.group(4)}"
+        if page in order:
+            j = order[page]
+            return f"{m.group(1)}#c{j}-{frag or 'top'}{m.group(4)}"
+        return m.group(0)
+
+    out = _HREF.sub(href, _ID.sub(lambda m: f"{m.group(1)}c{k}-{m.group(2)}{m.group(3)}", article))
+    return _SVG_REF.sub(lambda m: f"{m.group(1)}c{k}-{m.group(2)}", out)  # inline figures' glyphs and clips
+
+
+def book_pdf(html_dir: Path, pdf: Path, *, timeout_s: float = 240.0) -> list[tuple[str, int]]:
+    """Print the whole built book to one PDF; return the contents ``(title, page)``.
+
+    The pages are those of the book's navigation, in its order (the built ``index.html`` lists them).
+    Their articles are put into one document, which keeps the book's style sheets, its print rules
+    (solutions unfolded, controls hidden, no figure split across pages) and its offline MathJax, after a
+    front page with the contents.  Each chapter starts a page; the contents give the page where it starts,
+    found in a first print and written into the second (the contents take the same room both times).
+
+    Raises
+    ------
+    PaperError
+        If Chromium, Playwright or poppler is missing, or ``html_dir`` is not a built book.
+    """
+    html_dir = Path(html_dir)
+    if (html_dir / "book" / "index.html").is_file():  # the pages' folder (the top index.html redirects there)
+        html_dir = html_dir / "book"
+    index = html_dir / "index.html"
+    if not index.is_file():
+        raise PaperError(f"{html_dir} holds no built book (index.html): run make book first")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:  # pragma: no cover
+        raise PaperError("printing to PDF needs Playwright: pip install playwright") from None
+    exe = chromium()
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=exe, args=_BROWSER_ARGS)
+        ctx = browser.new_context(java_script_enabled=False)  # the pages as built, before any script runs
+        page = ctx.new_page()
+        _offline(page)
+        page.goto(index.resolve().as_uri())
+        nav = page.evaluate(
+            """() => Array.from(document.querySelectorAll('nav.bd-docs-nav li.toctree-l1 > a.reference.internal'))
+                 .map(a => [a.getAttribute('href'), a.textContent.trim(),
+                            (a.closest('ul').previousElementSibling || {}).textContent || ''])"""
+        )
+        linked = [h.split("#")[0] for h, _, _ in nav]  # "#" is the index page itself
+        files = ["index.html", *dict.fromkeys(f for f in linked if f not in ("", "index.html"))]
+        captions = {h.split("#")[0]: c.strip() for h, _, c in nav}
+        order = {f: k for k, f in enumerate(files)}
+        chapters, titles = [], []
+        for k, name in enumerate(files):
+            page.goto((html_dir / name).resolve().as_uri())
+            article = page.evaluate("() => document.querySelector('article.bd-article').innerHTML")
+            title = page.evaluate("() => (document.querySelector('article.bd-article h1') || {}).textContent || ''")
+            title = title.replace("#", "").strip()
+            titles.append(title)
+            chapters.append(f'<section class="print-chapter" id="c{k}-top">{_rebase(article, k, order)}</section>')
+        page.goto(index.resolve().as_uri())
+        book_title = page.evaluate("() => (document.querySelector('.navbar-brand') || {}).textContent || ''").strip()
+        book_title = book_title or titles[0]
+        # the frame of the document: the front page's, without what only the screen (or one page) needs
+        page.goto(index.resolve().as_uri())
+        page.evaluate(
+            """() => { document.querySelectorAll('.onlyprint, .bd-sidebar-primary, .bd-sidebar-secondary, '
+                 + '.bd-header, .header-article, .prev-next-area, footer, .bd-footer, .search-button-field, '
+                 + 'dialog, .bd-search').forEach(e => e.remove());
+                 document.querySelector('article.bd-article').innerHTML = '@@BODY@@'; }"""
+        )
+        template = "<!DOCTYPE html>\n" + page.evaluate("() => document.documentElement.outerHTML")
+        browser.close()
+
+    def front(pages: list[int] | None) -> str:
+        rows, last = [], None
+        for k, (name, title) in enumerate(zip(files, titles, strict=True)):
+            cap = captions.get(name, "")
+            if cap and cap != last:
+                rows.append(f'<li class="print-part">{_html.escape(cap)}</li>')
+                last = cap
+            num = f'<span class="print-page">{pages[k]}</span>' if pages else '<span class="print-page">0</span>'
+            rows.append(f'<li><a href="#c{k}-top">{_html.escape(title)}</a>{num}</li>')
+        toc = '<h2>Contents</h2><ol class="print-toc">' + "".join(rows) + "</ol>"
+        return f'<section class="print-front"><h1 class="print-title">{_html.escape(book_title)}</h1>{toc}</section>'
+
+    style = """<style>
+      .print-front { break-after: page; } .print-title { font-size: 2rem; margin-top: 30%; }
+      .print-toc { list-style: none; padding: 0; } .print-toc li { display: flex; gap: .5em; margin: .25em 0; }
+      .print-toc li a { flex: 1; text-decoration: none; border-bottom: 1px dotted #999; }
+      .print-toc .print-part { font-weight: bold; margin-top: .8em; }
+      .print-chapter { break-before: page; }
+      .bd-main .bd-content .bd-article h1:first-of-type { display: block !important; }
+    </style>"""
+
+    def document(pages: list[int] | None) -> str:
+        doc = template.replace("@@BODY@@", front(pages) + "".join(chapters), 1)
+        return doc.replace("</head>", style + "</head>", 1)
+
+    pdf = Path(pdf)
+    pdf.parent.mkdir(parents=True, exist_ok=True)
+    combined = html_dir / "_book_print.html"  # beside the pages: their relative links to _static resolve
+    try:
+        combined.write_text(document(None), encoding="utf-8")
+        print_pdf(combined, pdf, title=_html.escape(book_title), timeout_s=timeout_s)
+        texts = [" ".join(t.split()) for t in pdf_pages_text(pdf)]
+        pages, at = [], 1  # page 1 is the front page; each chapter starts a page with its title
+        for title in titles:
+            key = " ".join(title.split())[:40]
+            at = next((i for i in range(at, len(texts)) if texts[i].startswith(key)), at)
+            pages.append(at + 1)
+        combined.write_text(document(pages), encoding="utf-8")
+        print_pdf(combined, pdf, title=_html.escape(book_title), timeout_s=timeout_s)
+    finally:
+        combined.unlink(missing_ok=True)
+    return list(zip(titles, pages, strict=True))
+
+
+if __name__ == "__main__":  # python -m robotics_i.paper _build/html _build/pdf/book.pdf
+    try:
+        contents = book_pdf(Path(sys.argv[1]), Path(sys.argv[2]))
+    except PaperError as exc:
+        sys.exit(f"robotics-i pdf: error: {exc}")
+    print("\n".join(f"{page:4d}  {title}" for title, page in contents))
+    print(f"wrote {sys.argv[2]}")

@@ -24,6 +24,7 @@ from matplotlib.patches import Polygon
 from matplotlib.typing import RcKeyType
 
 from . import _validate as v
+from .chain import SerialChain
 from .control import ClosedLoopRun
 from .exercises import Ex1Result, Ex2Result, Ex3Result
 from .timing import TimedJointMotion
@@ -40,6 +41,7 @@ __all__ = [
     "error_norm_axes",
     "error_norm_figure",
     "executed_path_figure",
+    "frames_figure",
     "joint_motion_figure",
     "linearisation_figure",
     "path_figure",
@@ -52,10 +54,10 @@ __all__ = [
 
 _BLUE, _RED, _GREEN, _GREY, _ORANGE = "#1f77b4", "#d62728", "#2ca02c", "#7f7f7f", "#ff7f0e"
 
-#: Width of a figure (in): one column of a book page, and about 1.3 times a phone's width.
+#: Width of a figure (in); one column of a book page, and about 1.3 times a phone's width.
 WIDTH = 5.2
 
-#: Large type: 13 pt drawn at 5.2 in stays above 11 px on a phone 360 px wide.
+#: Large type; 13 pt drawn at 5.2 in stays above 11 px on a phone 360 px wide.
 STYLE: dict[RcKeyType, Any] = {
     "font.size": 13, "axes.titlesize": 13, "axes.labelsize": 13, "xtick.labelsize": 12, "ytick.labelsize": 12,
     "legend.fontsize": 11, "lines.linewidth": 1.8, "figure.dpi": 100, "savefig.dpi": 150,
@@ -395,4 +397,48 @@ def discrete_vs_continuous_figure(res: Ex3Result, run_d: ClosedLoopRun) -> Figur
     a2.set(xlabel="t [s]", ylabel="[mm]", title="|sampled − continuous| error")
     for a in (a1, a2):
         a.grid(alpha=0.3)
+    return fig
+
+
+# ------------------------------------------------------------------------ any arm
+
+
+@_styled
+def frames_figure(chain: SerialChain, q: np.ndarray, *, axis_length: float | None = None) -> Figure:
+    """The arm's DH frames at ``q`` in 3D: the links through the frames' origins and each frame's axes.
+
+    Frame ``i`` is drawn at its origin with ``x`` red, ``y`` green and ``z`` blue (the joint axes of the
+    standard convention are the ``z`` axes of frames ``0 .. n-1``), labelled ``0`` (the base) to ``n``, and
+    the tool frame ``t``.
+    """
+    F = chain.frames(q)
+    o = F[:, :3, 3]
+    span = float(np.ptp(o, axis=0).max()) or 1.0
+    L = 0.18 * span if axis_length is None else axis_length
+    fig = plt.figure(figsize=(WIDTH, 5.0), layout="constrained")
+    ax = fig.add_subplot(projection="3d")
+    ax.plot(*o.T, "-", color=_GREY, lw=3, alpha=0.8, label="links (frame origins)")
+    names = [*map(str, range(chain.n + 1)), "t"]
+    if np.allclose(F[-1], F[-2]):  # no tool transform: the tool frame is frame n
+        F, names = F[:-1], names[:-1]
+    groups: dict[int, list[int]] = {}  # frames sharing an origin (a spherical wrist) get one label
+    for k in range(len(F)):
+        first = next(i for i in range(k + 1) if np.linalg.norm(F[i, :3, 3] - F[k, :3, 3]) <= 1e-9 * span)
+        groups.setdefault(first, []).append(k)
+    for k, Fi in enumerate(F):
+        for j, col in enumerate((_RED, _GREEN, _BLUE)):
+            ax.plot(*np.c_[Fi[:3, 3], Fi[:3, 3] + L * Fi[:3, j]], color=col, lw=2)
+    for first, members in groups.items():
+        Fi = F[first]
+        label = names[members[0]] if len(members) == 1 else f"{names[members[0]]}-{names[members[-1]]}"
+        ax.text(*(Fi[:3, 3] - 0.35 * L * (Fi[:3, 0] + Fi[:3, 1])), label, fontsize=12)
+    for j, (col, nm) in enumerate(zip((_RED, _GREEN, _BLUE), "xyz", strict=True)):
+        ax.plot([], [], color=col, lw=2, label=f"${nm}_i$")
+    lo, hi = o.min(axis=0) - L, o.max(axis=0) + L
+    ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xlabel="x [m]", ylabel="y [m]",
+           zlabel="z [m]")  # fmt: skip
+    ax.set_box_aspect(tuple(hi - lo))
+    ax.locator_params(nbins=4)
+    ax.view_init(elev=22, azim=-50)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=4, frameon=False)
     return fig

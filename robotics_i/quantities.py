@@ -101,7 +101,7 @@ class Quantity:
         if self.kind == "matrix":
             return (np.asarray(x, dtype=float) * float(np.asarray(self.factor))).tolist()
         f = self._factors(len(x))
-        return [None if xi is None else float(xi) * fi for xi, fi in zip(x, f, strict=True)]
+        return [None if xi is None else float(float(xi) * fi) for xi, fi in zip(x, f, strict=True)]
 
     def component(self, result: Any, name: str) -> Any:
         """One entry (by its name in :attr:`components`) in display units."""
@@ -468,7 +468,7 @@ def _det_text(r: Any) -> list[tuple[str, str]]:
     return [("det J_p", f"{r.det_J:.6g}" + (f" m^{k}" if k > 1 else " m" if k == 1 else ""))]
 
 
-#: One configuration of any arm (``robotics-i kinematics``): a :class:`robotics_i.chain.ChainState`.
+#: One configuration of any arm (``robotics-i kinematics``); a :class:`robotics_i.chain.ChainState`.
 KINEMATICS = Table("kinematics", [
     Quantity("name", "arm", lambda r: r.chain.name, kind="text"),
     Quantity("joint_types", "joints", lambda r: r.chain.joint_types, kind="text"),

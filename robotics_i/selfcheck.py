@@ -86,15 +86,15 @@ def _box(q: Quantity, result: Any, uid: str) -> list[str]:
         val = q.shown(result)
         unit = html.escape(str(q.unit))
         rows.append(
-            f'<div class="sc-row" data-kind="number" data-key="{q.key}" data-value="{val!r}" '
-            f'data-tol="{tolerance(q, val)!r}"><span class="sc-label">{label}</span>'
+            f'<div class="sc-row" data-kind="number" data-key="{q.key}" data-value="{float(val)!r}" '
+            f'data-tol="{float(tolerance(q, val))!r}"><span class="sc-label">{label}</span>'
             f'<input type="text" inputmode="decimal" aria-label="{html.escape(q.label)}" id="{uid}-{q.key}"> {unit} '
             f'<span class="sc-verdict" aria-live="polite"></span></div>'
         )
     elif q.key == "k_min":
         for name, val in zip(q.components, q.shown(result), strict=True):
-            value = "any" if val is None else repr(val)
-            tol = "" if val is None else f' data-tol="{tolerance(q, val)!r}"'
+            value = "any" if val is None else repr(float(val))
+            tol = "" if val is None else f' data-tol="{float(tolerance(q, val))!r}"'
             rows.append(
                 f'<div class="sc-row" data-kind="gain" data-key="{q.key}.{name}" data-value="{value}"{tol}>'
                 f'<span class="sc-label">smallest \\(k_{name}\\)</span>'

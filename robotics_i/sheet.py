@@ -83,7 +83,7 @@ def make_sheet(seed: int, exercises: Sequence[str], out: Path, *, pdf: bool = Tr
         The variant, >= 0 (the same as ``robotics-i variant exK --seed N``).
     exercises : sequence of {"ex1", "ex2", "ex3"}
         The exercises on the sheet, in order.
-    out : path
+    out : pathlib.Path
         The folder (created if needed).
     pdf : bool
         Also print the two PDFs (needs Chromium and Playwright; :class:`robotics_i.paper.PaperError`
@@ -106,8 +106,11 @@ def make_sheet(seed: int, exercises: Sequence[str], out: Path, *, pdf: bool = Tr
 
     try:
         mj = mathjax_dir()
-        if not (out / "mathjax").exists():
-            shutil.copytree(mj, out / "mathjax")
+        if not (out / "mathjax" / "tex-chtml.js").exists():  # the one file the sheets load, and its fonts
+            (out / "mathjax").mkdir(exist_ok=True)
+            shutil.copy2(mj / "tex-chtml.js", out / "mathjax" / "tex-chtml.js")
+            shutil.copytree(mj / "output" / "chtml" / "fonts", out / "mathjax" / "output" / "chtml" / "fonts",
+                            dirs_exist_ok=True)  # fmt: skip
         mathjax = True
     except PaperError:
         if pdf:

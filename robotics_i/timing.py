@@ -198,7 +198,7 @@ class JointPath:
     ----------
     s : sympy.Symbol
         The path parameter.
-    q : sympy matrix
+    q : sympy.Matrix
         Joint coordinates as functions of ``s``, a column.
     L : float
         Path length, > 0 (the interval is ``[0, L]``).
@@ -778,9 +778,9 @@ def rp_saturated_closed_form(A: Any, B: Any, V1: Any) -> RPClosedForm:
 
     Parameters
     ----------
-    A, B : sequence of two numbers
+    A, B : sequence of float
         Endpoints (m), the segment's line not through the origin.
-    V1 : number
+    V1 : float
         Speed of joint 1 (rad/s), > 0.
 
     Examples

@@ -33,12 +33,12 @@ __all__ = [
 
 # --------------------------------------------------------------------------- domain
 
-#: Lengths (m), speeds (m/s, rad/s) and accelerations accepted by the solvers: positive and within this
+#: Lengths (m), speeds (m/s, rad/s) and accelerations accepted by the solvers are positive and within this
 #: range, so that every product of up to three of them (a determinant of a 3 x 3 Jacobian, a squared
 #: radius) is a normal floating-point number. Outside it the solvers refuse the datum by name.
 MAGNITUDE: tuple[float, float] = (1e-100, 1e100)
 
-#: Largest encoder pulse count per turn accepted: integers up to 2**53 are exact in floating point.
+#: Largest encoder pulse count per turn accepted; integers up to 2**53 are exact in floating point.
 MAX_PULSES: int = 2**53
 
 #: Largest product of a gain and the nominal motion time, ``k T``, that the closed loop is simulated with
@@ -86,12 +86,12 @@ ZERO_ERROR_REL: float = 1e-12
 #: Independent of time scaling and of the arm's size.
 REST_REL: float = 1e-9
 
-#: A joint moves during the task when its excursion exceeds this: radians for a revolute joint, this
+#: A joint moves during the task when its excursion exceeds this; radians for a revolute joint, this
 #: fraction of the arm's size for a prismatic one. Far above the integrator's error (about 1e-10), far
 #: below any motion a task asks for; independent of time scaling (the excursion is a distance in joint space).
 MOTION_REL: float = 1e-6
 
-#: For an arm given as a chain, whose closed loop is integrated numerically: the integrated error may
+#: For an arm given as a chain, whose closed loop is integrated numerically; the integrated error may
 #: differ from the exact ``exp(-K t) e(0)`` by at most this fraction of the arm's size (the integrator's
 #: tolerances are about 1e-10; a motion that grazes a singularity degrades it and is refused).
 FIDELITY_REL: float = 1e-6

@@ -80,3 +80,20 @@ def test_a_non_finite_result_is_refused_not_printed(results):
 
     with pytest.raises(ValueError, match="not a finite number"):
         _jsonable(np.array([1.0, np.inf]))
+
+
+@pytest.mark.parametrize("exercise", ["ex1", "ex2", "ex3"])
+def test_answer_boxes_write_plain_numbers_the_page_script_can_read(results, exercise):
+    """The page's script reads data-value and data-tol with JavaScript's Number(): they must be plain
+    decimal numbers (a numpy repr such as ``np.float64(2.62)`` would reject every answer)."""
+    import re
+
+    from robotics_i.selfcheck import answer_boxes
+
+    res = getattr(results, exercise)
+    html = answer_boxes(exercise, res, uid="t")
+    values = re.findall(r'data-(?:value|tol)="([^"]*)"', html)
+    assert values
+    for text in values:
+        if text not in ("any", "yes", "no", "joint 1", "joint 2", "both joints"):
+            assert re.fullmatch(r"-?\d+(\.\d+)?(e[-+]?\d+)?", text), text

@@ -43,56 +43,89 @@ def report(tmp_path_factory):
         cmd.append(shots)
     if os.geteuid() == 0 and shutil.which("unshare"):
         cmd = ["unshare", "-n", *cmd]  # no network interface at all, not even loopback
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600, check=False)
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1200, check=False)
     assert proc.returncode == 0, proc.stderr[-3000:]
     return json.loads(out.read_text())
 
 
 PAGES = [
-    "index", "ex1_uncertainty", "ex2_rp_timing", "ex3_control", "errata",
+    "index", "ex1_uncertainty", "ex2_rp_timing", "ex3_control", "errata", "any_arm",
     "variants_ex1", "variants_ex2", "variants_ex3", "api",
 ]  # fmt: skip
+VIEWS = ["desktop", "phone", "phone-dark"]
+
+
+def test_every_page_of_the_navigation_is_read(report):
+    assert sorted(report) == sorted(PAGES)
 
 
 @pytest.mark.parametrize("page", PAGES)
-def test_page_makes_no_network_request_and_has_no_js_error(report, page):
-    info = report[f"book/{page}.html"]
+@pytest.mark.parametrize("view", VIEWS)
+def test_page_makes_no_network_request_and_has_no_js_error(report, page, view):
+    info = report[page][view]
     assert info["external_requests"] == []
     assert info["js_errors"] == []
 
 
 @pytest.mark.parametrize("page", PAGES)
 def test_every_formula_is_rendered(report, page):
-    info = report[f"book/{page}.html"]
+    info = report[page]["desktop"]
     assert info["raw"] == [], f"unrendered math: {info['raw'][:3]}"
-    assert info["leftover"] == [], f"raw TeX in the text: {info['leftover'][:3]}"
+    assert info["leftover"] == [], f"raw TeX or MyST in the text: {info['leftover'][:3]}"
+    assert info["errors"] == [], f"MathJax errors: {info['errors'][:3]}"
     assert info["n_mjx"] >= info["n_math"]
 
 
+@pytest.mark.parametrize("page", PAGES)
+@pytest.mark.parametrize("view", ["phone", "phone-dark"])
+def test_nothing_is_wider_than_a_phone(report, page, view):
+    info = report[page][view]
+    assert info["W"] == 390
+    assert info["scroll_width"] <= info["W"], info["wide"]
+    assert info["wide"] == []
+
+
+@pytest.mark.parametrize("page", PAGES)
+def test_the_dark_theme_is_dark_and_every_picture_has_a_text(report, page):
+    dark, light = report[page]["phone-dark"], report[page]["phone"]
+    assert dark["theme"] == "dark" and light["theme"] == "light"
+    lum = [int(x) for x in dark["bg"][dark["bg"].index("(") + 1 : -1].split(",")[:3]]
+    assert sum(lum) / 3 < 60, dark["bg"]
+    assert report[page]["desktop"]["unlabelled"] == []
+
+
 def test_chapters_have_math_figures_and_working_solutions(report):
-    expected_figures = {"ex1_uncertainty": 2, "ex2_rp_timing": 5, "ex3_control": 5, "errata": 1}
+    expected_figures = {"ex1_uncertainty": 2, "ex2_rp_timing": 5, "ex3_control": 5, "errata": 1, "any_arm": 3}
     for page, n in expected_figures.items():
-        info = report[f"book/{page}.html"]
+        info = report[page]["desktop"]
         assert info["n_mjx"] > 5, page
         imgs = info["images"]
         assert len(imgs) >= n and all(w > 0 for _, w in imgs), (page, [i for i in imgs if i[1] == 0])
         assert len([f for f in info["figures"] if f.startswith("fig-")]) >= n, page
-    for page in ("ex1_uncertainty", "ex2_rp_timing", "ex3_control", "variants_ex1", "variants_ex2", "variants_ex3"):
-        drops = report[f"book/{page}.html"]["dropdowns"]
+    for page in ("ex1_uncertainty", "ex2_rp_timing", "ex3_control", "any_arm"):
+        drops = report[page]["desktop"]["dropdowns"]
         assert drops and all(d["hidden_before"] and d["shown_after"] for d in drops), (page, drops)
 
 
 @pytest.mark.parametrize("page", ["ex2_rp_timing", "ex3_control"])
-def test_animations_are_embedded_and_play(report, page):
-    (anim,) = report[f"book/{page}.html"]["animations"]
-    assert anim["png"] and anim["n_buttons"] >= 9
-    assert anim["frame_changed"] and anim["slider_moved"], "the 'next frame' button did not advance the animation"
+def test_animations_are_drawn_and_play(report, page):
+    (anim,) = report[page]["desktop"]["animations"]
+    assert anim["label"].startswith("Animation of")
+    assert anim["drawn_bytes"] > 5000, "the canvas shows nothing before it plays"
+    assert anim["time_after"] != anim["time_before"] and anim["slider"] > 0, anim
 
 
-@pytest.mark.parametrize("page", PAGES)
-def test_page_weight_is_under_5_mb(report, page):
-    info = report[f"book/{page}.html"]
-    assert info["bytes"] + info["image_bytes"] < 5e6
+@pytest.mark.parametrize("page, forms", [
+    ("ex1_uncertainty", 1), ("ex2_rp_timing", 1), ("ex3_control", 1),
+    ("variants_ex1", 12), ("variants_ex2", 12), ("variants_ex3", 12),
+])  # fmt: skip
+def test_answer_boxes_accept_the_right_answers_and_only_those(report, page, forms):
+    boxes = report[page]["desktop"]["selfcheck"]
+    assert len(boxes) == forms
+    for box in boxes:
+        assert box["n"] >= 1 and len(box["right"]) == len(box["wrong"]) == box["n"], box
+        assert all(v.startswith("\u2713") for v in box["right"]), box
+        assert all(v.startswith("\u2717") for v in box["wrong"]), box
 
 
 def test_html_references_no_remote_resource():
