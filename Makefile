@@ -6,7 +6,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JB_FLAGS := -W -n --keep-going
 
-.PHONY: book test lint browser-deps bench lab lock clean
+.PHONY: book test lint browser-deps lab-deps bench lab pdf lock clean
 
 # Set up .venv under a lock: two `make` started together with a stale stamp would both install into it.
 # The second one waits, then its own make (LOCKED=1) finds the stamp fresh and installs nothing.
@@ -35,9 +35,17 @@ book: $(STAMP)
 	flock $(BOOK_LOCK) $(BIN)/jupyter-book build $(BOOK_DIR) $(JB_FLAGS)
 	@echo "Book: $(abspath $(BOOK_DIR))/_build/html/index.html"
 
-## Headless Chromium for the offline browser test (Debian package).
+## Headless Chromium (browser tests, printing) and poppler (reading PDFs back), Debian packages.
 browser-deps:
-	@command -v chromium >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null; }
+	@command -v chromium >/dev/null && command -v pdftotext >/dev/null || { apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium poppler-utils >/dev/null; }
+
+## JupyterLab in .venv (requirements/lab.txt, resolved against the lock), for `make lab` and its test.
+LAB_STAMP := $(VENV)/.lab-installed
+$(LAB_STAMP): $(STAMP) requirements/lab.txt
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements/lab.txt -c requirements/lock.txt
+	touch $(LAB_STAMP)
+lab-deps: $(LAB_STAMP)
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
@@ -47,13 +55,19 @@ lint: $(STAMP)
 ## Every test: lint, unit and property tests, doctests, nbval on the chapters, cross-checks,
 ## (ROBOTICS_I_STRICT=1: a missing browser, book or cross-check library fails instead of skipping)
 ## and the offline browser test of the freshly built book.
-test: $(STAMP) browser-deps lint book
+test: $(STAMP) $(LAB_STAMP) browser-deps lint book
 	ROBOTICS_I_STRICT=1 $(BIN)/python -m pytest -q
 
-## Open the chapters in JupyterLab (installs it into .venv from requirements/lab.txt).
-lab: $(STAMP)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -r requirements/lab.txt -c requirements/lock.txt
-	$(BIN)/jupyter lab book/
+## Open the chapters in JupyterLab: the study copies (_build/study, written by the book's build), which
+## read and run as they are. Installs JupyterLab into .venv from requirements/lab.txt.
+lab: $(LAB_STAMP)
+	@test -f _build/study/ex1_uncertainty.ipynb || $(MAKE) --no-print-directory book
+	$(BIN)/jupyter lab _build/study
+
+## The whole book as one PDF, _build/pdf/book.pdf (contents, page numbers, solutions open; offline).
+pdf: $(STAMP) browser-deps
+	@test -f _build/html/book/index.html || $(MAKE) --no-print-directory book
+	$(BIN)/python -m robotics_i.paper _build/html _build/pdf/book.pdf
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py

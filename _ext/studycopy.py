@@ -6,9 +6,10 @@ figures are ``{glue:figure}`` directives, their exercises ``{exercise}``/``{solu
 exist only under a mime type it cannot render.  After a build, this extension writes for every chapter
 a study copy made from the executed notebook (``_build/jupyter_execute``):
 
-* glued values, Markdown and formulas written into the text; glued figures as images (cell attachments)
-  with their number and caption; ``{numref}`` and ``{eq}`` references as "Figure 2" and "(3)", labelled
-  equations numbered with ``\\tag``; ``{doc}`` references as links to the other study copies;
+* glued values, Markdown and formulas written into the text; glued figures as PNG images (cell
+  attachments: JupyterLab's sanitizer drops SVG ones) with their number and caption; ``{numref}`` and
+  ``{eq}`` references as "Figure 2" and "(3)", labelled equations numbered with ``\\tag``; ``{doc}``
+  references as links to the other study copies;
 * exercises as quotes, solutions folded in ``<details>``, admonitions as quotes;
 * the cells the book hides kept (so that *Run All* works) but collapsed; glue-only outputs removed.
 
@@ -125,7 +126,8 @@ class _Converter:
                 fig = next((o.split(":", 2)[2].strip() for o in opts if o.startswith(":name:")), arg)
                 alt = next((o.split(":", 2)[2].strip() for o in opts if o.startswith(":alt:")), fig)
                 bundle = self.glue.get(arg, {}).get("data", {})
-                mime = next((m for m in ("image/svg+xml", "image/png") if m in bundle), None)
+                # PNG first: JupyterLab's sanitizer drops SVG images from Markdown
+                mime = next((m for m in ("image/png", "image/svg+xml") if m in bundle), None)
                 if mime is not None:
                     key = f"{fig}.{'svg' if mime == 'image/svg+xml' else 'png'}"
                     data = bundle[mime]

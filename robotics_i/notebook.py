@@ -61,17 +61,31 @@ def glue_math(name: str, latex: str) -> None:
     glue(name, Math(latex), display=False)
 
 
+class _Figure:
+    """A figure as SVG (what the book's pages show) and PNG (what JupyterLab shows in a study copy: its
+    sanitizer drops SVG images from Markdown), for ``glue``."""
+
+    def __init__(self, svg: str, png: bytes) -> None:
+        self.svg, self.png = svg, png
+
+    def _repr_mimebundle_(self, include: object = None, exclude: object = None) -> dict[str, object]:
+        import base64
+
+        return {"image/svg+xml": self.svg, "image/png": base64.b64encode(self.png).decode(), "text/plain": "<Figure>"}
+
+
 def glue_figure(name: str, fig: Figure) -> None:
-    """Glue a figure (as SVG) for ``{glue:figure}`` and close it."""
+    """Glue a figure (as SVG, and PNG for the study copies) for ``{glue:figure}`` and close it."""
     import io
 
-    from IPython.display import SVG
     from myst_nb import glue
 
-    buf = io.StringIO()
-    fig.savefig(buf, format="svg", metadata={"Date": None})
+    svg = io.StringIO()
+    fig.savefig(svg, format="svg", metadata={"Date": None})
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=150, metadata={"Software": None})
     plt.close(fig)
-    glue(name, SVG(buf.getvalue()), display=False)
+    glue(name, _Figure(svg.getvalue(), png.getvalue()), display=False)
 
 
 def show(html: str) -> object:

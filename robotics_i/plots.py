@@ -425,14 +425,14 @@ def frames_figure(chain: SerialChain, q: np.ndarray, *, axis_length: float | Non
     for k in range(len(F)):
         first = next(i for i in range(k + 1) if np.linalg.norm(F[i, :3, 3] - F[k, :3, 3]) <= 1e-9 * span)
         groups.setdefault(first, []).append(k)
-    for k, Fi in enumerate(F):
+    for Fi in F:
         for j, col in enumerate((_RED, _GREEN, _BLUE)):
             ax.plot(*np.c_[Fi[:3, 3], Fi[:3, 3] + L * Fi[:3, j]], color=col, lw=2)
     for first, members in groups.items():
         Fi = F[first]
         label = names[members[0]] if len(members) == 1 else f"{names[members[0]]}-{names[members[-1]]}"
         ax.text(*(Fi[:3, 3] - 0.35 * L * (Fi[:3, 0] + Fi[:3, 1])), label, fontsize=12)
-    for j, (col, nm) in enumerate(zip((_RED, _GREEN, _BLUE), "xyz", strict=True)):
+    for col, nm in zip((_RED, _GREEN, _BLUE), "xyz", strict=True):
         ax.plot([], [], color=col, lw=2, label=f"${nm}_i$")
     lo, hi = o.min(axis=0) - L, o.max(axis=0) + L
     ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xlabel="x [m]", ylabel="y [m]",

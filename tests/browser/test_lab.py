@@ -1,0 +1,83 @@
+"""The chapters as a student runs them: the study copies opened in JupyterLab, Run All, read in Chromium.
+
+Needs ``_build/study`` (``make book``), JupyterLab (``requirements/lab.txt``, installed by ``make test``)
+and Debian's ``chromium``. JupyterLab listens on the loopback interface of a network namespace of its own
+(``unshare -n``), so nothing outside the machine is reachable from the test.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+STUDY = ROOT / "_build" / "study"
+REQUIRED = os.environ.get("ROBOTICS_I_STRICT") == "1"
+#: chapter -> (figures at least, what-if controls expected)
+CHAPTERS = {
+    "ex1_uncertainty.ipynb": (2, True),
+    "ex2_rp_timing.ipynb": (6, True),
+    "ex3_control.ipynb": (6, True),
+    "any_arm.ipynb": (3, False),
+    "variants_ex2.ipynb": (12, False),
+}
+
+
+def _missing(reason: str):  # type: ignore[no-untyped-def]
+    if REQUIRED:
+        pytest.fail(reason)
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope="module")
+def lab(tmp_path_factory):
+    if not (STUDY / "ex1_uncertainty.ipynb").exists():
+        _missing("the study copies are not built (run `make book`)")
+    if shutil.which("chromium") is None:
+        _missing("Debian's chromium is not installed (`make browser-deps`)")
+    if importlib.util.find_spec("jupyterlab") is None:
+        _missing("JupyterLab is not installed (requirements/lab.txt; `make test` installs it)")
+    out = tmp_path_factory.mktemp("lab") / "lab.json"
+    script = Path(__file__).with_name("check_lab.py")
+    inner = [sys.executable, str(script), str(STUDY), str(out), *CHAPTERS]
+    if os.geteuid() == 0 and shutil.which("unshare") and shutil.which("ip"):
+        cmd = ["unshare", "-n", "sh", "-c", 'ip link set lo up && exec "$@"', "sh", *inner]
+    else:
+        cmd = inner
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1500, check=False)
+    assert proc.returncode == 0, proc.stderr[-3000:] + out.with_suffix(".log").read_text()[-2000:]
+    return json.loads(out.read_text())
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_every_cell_runs_in_order_from_a_fresh_kernel(lab, chapter):
+    info = lab[chapter]
+    assert info["n_code"] > 0 and info["never_ran"] == 0 and info["running"] == 0
+    assert info["errors"] == [], info["errors"][:2]
+    assert info["js_errors"] == []
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_no_raw_markup_and_no_missing_renderer(lab, chapter):
+    info = lab[chapter]
+    assert info["no_renderer"] == 0
+    assert info["raw_markup"] == [], info["raw_markup"][:3]
+    assert info["raw_tex_in_outputs"] == [], info["raw_tex_in_outputs"][:3]
+    assert info["math"] > 10
+
+
+@pytest.mark.parametrize("chapter", CHAPTERS)
+def test_figures_are_images_and_the_what_if_controls_appear(lab, chapter):
+    figures, controls = CHAPTERS[chapter]
+    info = lab[chapter]
+    assert info["broken_images"] == [], info["broken_images"][:2]
+    assert info["images"] >= figures
+    if controls:
+        assert info["widgets"] >= 1 and info["widget_errors"] == 0
