@@ -4,7 +4,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
-JB_FLAGS := -W -n --keep-going
+JB_FLAGS := -W -n --keep-going --all  # --all: every page again, since a page depends on the package, which Sphinx does not track
 
 .PHONY: book test lint browser-deps lab-deps bench lab pdf lock clean
 

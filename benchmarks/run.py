@@ -1,15 +1,19 @@
 """Side-by-side benchmarks of robotics_i against established libraries (and of the book build).
 
-Usage: ``make bench`` or ``.venv/bin/python benchmarks/run.py [--repeat N] [--no-book]``.
+Usage: ``make bench`` or ``.venv/bin/python benchmarks/run.py [--repeat N] [--only GROUP,...] [--json]``,
+groups: kinematics, closed_loop, min_time, accuracy, import, cli, widgets, pages, book (all by default).
 
 Each row is measured in this one run, as the median of ``--repeat`` repeats (the book rows: one
 repeat, they take tens of seconds), and prints the ratio peer / ours (> 1: we are faster). Needs the
 ``crosscheck`` extra (roboticstoolbox-python, toppra), which ``make`` installs from the lock file.
+With ``--json`` the last line is one JSON object of the groups run, e.g. ``--only widgets --json`` ends
+with ``{"Ex1Explorer": ms, "Ex2Explorer": ms, "Ex3Explorer": ms}``.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import statistics
 import subprocess
@@ -124,8 +128,9 @@ def bench_min_time(repeat: int) -> list[tuple[str, float, str, float, str]]:
     res = solve_ex2(closed_form=False)
     path, V = res.path, res.timing.V
     n = 1000
-    ss = np.linspace(0, path.L, n + 1)
-    sd0, sd1 = float(res.timing.sdot_max(0.0)), float(res.timing.sdot_max(path.L))
+    lo, hi = path.lo, path.lo + path.L  # arc length is measured from the foot E of the perpendicular
+    ss = np.linspace(lo, hi, n + 1)
+    sd0, sd1 = float(res.timing.sdot_max(lo)), float(res.timing.sdot_max(hi))
 
     def ours() -> float:
         return min_time_velocity_limited(path, V, n_grid=n + 1).T
@@ -152,6 +157,83 @@ def bench_import(repeat: int) -> list[tuple[str, float, str, float, str]]:
         ("import robotics_i.exercises (the solvers)", ours, "import numpy, sympy", base, "the floor: numpy + sympy"),
         ("import robotics_i.exercises (the solvers)", ours, "import control", ctl, "python-control is imported lazily"),
     ]
+
+
+def bench_cli(repeat: int) -> list[tuple[str, float, str, float, str]]:
+    """``robotics-i solve exN --json``, a fresh process each time, against the floor ``import numpy, sympy``."""
+    cli = str(Path(sys.executable).with_name("robotics-i"))
+    floor = median_time(lambda: subprocess.run([sys.executable, "-c", "import numpy, sympy"], check=True), repeat)
+    rows = []
+    for ex in ("ex1", "ex2", "ex3"):
+        t = median_time(lambda ex=ex: subprocess.run([cli, "solve", ex, "--json"], check=True, capture_output=True),
+                        repeat)  # fmt: skip
+        rows.append((f"robotics-i solve {ex} --json (a new process)", t, "python -c 'import numpy, sympy'", floor,
+                     f"ours / floor = {t / floor:.2f} (goal <= 1.5)"))  # fmt: skip
+    return rows
+
+
+def bench_accuracy(repeat: int) -> tuple[list[str], dict[str, object]]:
+    """Exercise 2's minimum time T (exactly 3 s): error against time, TOPP-RA on growing grids and ours."""
+    import toppra as ta
+    import toppra.algorithm as algo
+    import toppra.constraint as constraint
+
+    from robotics_i.exercises import solve_ex2
+    from robotics_i.timing import min_time_velocity_limited
+
+    res = solve_ex2(closed_form=False)
+    path, V = res.path, res.timing.V
+    lo, hi = path.lo, path.lo + path.L  # arc length is measured from the foot E of the perpendicular
+    sd0, sd1 = float(res.timing.sdot_max(lo)), float(res.timing.sdot_max(hi))
+
+    def toppra(n: int) -> float:
+        ss = np.linspace(lo, hi, n + 1)
+        spline = ta.SplineInterpolator(ss, path.q_of(ss))
+        vel = constraint.JointVelocityConstraint(np.vstack([-V, V]).T)
+        inst = algo.TOPPRA([vel], spline, gridpoints=ss, parametrizer="ParametrizeConstAccel")
+        traj = inst.compute_trajectory(sd0 * (1 - 1e-12), sd1 * (1 - 1e-12))  # at the limit, up to rounding
+        return float("nan") if traj is None else float(traj.duration)
+
+    lines = ["| method | time | abs error in T |", "|---|---|---|"]
+    curve = []
+    for n in (100, 300, 1000, 3000, 10000, 30000):
+        t = median_time(lambda n=n: toppra(n), max(1, repeat // 2))
+        err = abs(toppra(n) - 3.0)
+        if not np.isfinite(err):
+            lines.append(f"| TOPP-RA, grid of {n + 1} | {fmt(t)} | failed (no trajectory) |")
+            continue
+        curve.append((n, t, err))
+        lines.append(f"| TOPP-RA, grid of {n + 1} | {fmt(t)} | {err:.1e} |")
+    t_general = median_time(lambda: min_time_velocity_limited(path, V), repeat)
+    e_general = abs(min_time_velocity_limited(path, V).T - 3.0)
+    t_closed = median_time(lambda: solve_ex2(res.data).timing.T, repeat)
+    e_closed = abs(solve_ex2(res.data).timing.T - 3.0)
+    lines.append(f"| ours, general solver (exact sums of the sampled stretches) | {fmt(t_general)} | {e_general:.1e} |")
+    lines.append(f"| ours, the exercise (closed form on the line) | {fmt(t_closed)} | {e_closed:.1e} |")
+    # TOPP-RA's error falls as a power of the grid: fit it, and find the time it needs for 1e-9
+    ns, ts, es = (np.array(x, dtype=float) for x in zip(*curve, strict=True))
+    ok = es > 0
+    slope, icept = np.polyfit(np.log(ns[ok]), np.log(es[ok]), 1)
+    n_needed = float(np.exp((np.log(1e-9) - icept) / slope))
+    tslope, ticept = np.polyfit(np.log(ns), np.log(ts), 1)
+    t_needed = float(np.exp(ticept + tslope * np.log(n_needed)))
+    reached = [t for n, t, e in curve if e <= 1e-9]
+    t_topp = min(reached) if reached else t_needed
+    how = "measured" if reached else f"extrapolated: error ~ N^{slope:.2f}, needs N ~ {n_needed:.3g}"
+    ratio = t_topp / t_general
+    lines.append(f"\nAt 1e-9: TOPP-RA {fmt(t_topp)} ({how}); ours {fmt(t_general)} (general solver): "
+                 f"ratio {ratio:.0f} (goal >= 10).")  # fmt: skip
+    return lines, {"toppra_seconds_at_1e-9": t_topp, "ours_seconds": t_general, "ratio_at_1e-9": ratio}
+
+
+def bench_pages() -> tuple[list[str], dict[str, int]]:
+    """Every page's weight with what it loads (``benchmarks/page_weight.py``, Chromium, no network)."""
+    out = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "page_weight.py"), str(ROOT / "_build" / "html")],
+                         check=True, capture_output=True, text=True).stdout  # fmt: skip
+    weights: dict[str, int] = json.loads(out)
+    lines = ["| page | weight with what it loads |", "|---|---|"]
+    lines += [f"| {page} | {b / 1e6:.2f} MB |" for page, b in sorted(weights.items(), key=lambda kv: -kv[1])]
+    return lines, weights
 
 
 def bench_book() -> list[tuple[str, float, str, float, str]]:
@@ -181,9 +263,11 @@ def bench_book() -> list[tuple[str, float, str, float, str]]:
 
 
 def bench_widgets(repeat: int) -> list[tuple[str, float]]:
-    """One explorer update as a reader triggers it: solve again, redraw, render the PNG the notebook shows."""
-    import io
+    """One explorer update as a reader triggers it: solve again, redraw, and the PNG sent to the page.
 
+    Setting a control's value runs the explorer's callback, which solves, redraws the figure's artists and
+    renders the PNG into its ``ipywidgets.Image`` (whose new value is checked, so the figure really changed).
+    """
     from robotics_i.explore import Ex1Explorer, Ex2Explorer, Ex3Explorer
 
     rows = []
@@ -193,33 +277,68 @@ def bench_widgets(repeat: int) -> list[tuple[str, float]]:
         (Ex3Explorer, "k_y", (2.0, 3.0)),
     ):
         ex = cls()
-        state = {"i": 0}
+        state = {"png": ex.image.value}
 
         def one_update(ex=ex, key=key, values=values, state=state) -> None:
-            state["i"] += 1
-            ex.controls[key].value = values[state["i"] % 2]  # the control's callback solves and redraws
-            ex.figure.savefig(io.BytesIO(), format="png")
+            control = ex.controls[key]
+            control.value = values[0] if control.value == values[1] else values[1]  # its callback solves, redraws
+            if ex.image.value == state["png"]:
+                raise AssertionError(f"{type(ex).__name__}: the picture did not change")
+            state["png"] = ex.image.value
 
         rows.append((f"{cls.__name__}: change {key}", median_time(one_update, repeat)))
     return rows
 
 
+GROUPS = ("kinematics", "closed_loop", "min_time", "accuracy", "import", "cli", "widgets", "pages", "book")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--only", default=",".join(GROUPS), help="comma-separated groups: " + ", ".join(GROUPS))
     ap.add_argument("--no-book", action="store_true", help="skip the (slow) book rows")
+    ap.add_argument("--json", action="store_true", help="end with one JSON object of the results (ms, bytes)")
     args = ap.parse_args()
-    rows = bench_kinematics(args.repeat) + bench_closed_loop(args.repeat) + bench_min_time(args.repeat)
-    rows += bench_import(args.repeat)
-    if not args.no_book:
+    only = [g.strip() for g in args.only.split(",") if g.strip()]
+    bad = [g for g in only if g not in GROUPS]
+    if bad:
+        ap.error(f"--only: unknown group(s) {', '.join(bad)}; choose from {', '.join(GROUPS)}")
+    if args.no_book and "book" in only:
+        only.remove("book")
+    result: dict[str, object] = {}
+    rows: list[tuple[str, float, str, float, str]] = []
+    bench = {"kinematics": bench_kinematics, "closed_loop": bench_closed_loop, "min_time": bench_min_time,
+             "import": bench_import, "cli": bench_cli}  # fmt: skip
+    for group in ("kinematics", "closed_loop", "min_time", "import", "cli"):
+        if group in only:
+            rows += bench[group](args.repeat)
+    if "book" in only:
         rows += bench_book()
-    print(f"| benchmark (median of {args.repeat}) | ours | peer | peer time | peer / ours | accuracy |")
-    print("|---|---|---|---|---|---|")
-    for name, ours, peer, theirs, acc in rows:
-        print(f"| {name} | {fmt(ours)} | {peer} | {fmt(theirs)} | {theirs / ours:.1f} | {acc} |")
-    print(f"\n| widget update: solve + redraw + PNG (median of {args.repeat}) | time |\n|---|---|")
-    for name, t in bench_widgets(args.repeat):
-        print(f"| {name} | {fmt(t)} |")
+    if rows:
+        print(f"| benchmark (median of {args.repeat}) | ours | peer | peer time | peer / ours | accuracy |")
+        print("|---|---|---|---|---|---|")
+        for name, ours, peer, theirs, acc in rows:
+            print(f"| {name} | {fmt(ours)} | {peer} | {fmt(theirs)} | {theirs / ours:.1f} | {acc} |")
+            result[name] = {"ours_ms": ours * 1e3, "peer_ms": theirs * 1e3}
+    if "accuracy" in only:
+        lines, acc = bench_accuracy(args.repeat)
+        print("\n" + "\n".join(lines))
+        result.update(acc)
+    if "widgets" in only:
+        print(f"\n| widget update: solve + redraw + PNG (median of {args.repeat}) | time |\n|---|---|")
+        widgets = bench_widgets(args.repeat)
+        for name, t in widgets:
+            print(f"| {name} | {fmt(t)} |")
+        result.update({name.split(":")[0]: round(t * 1e3, 2) for name, t in widgets})
+    if "pages" in only:
+        lines, weights = bench_pages()
+        print("\n" + "\n".join(lines))
+        result["pages_bytes"] = weights
+    if args.json:
+        if only == ["widgets"]:
+            result = {k: v for k, v in result.items() if k.endswith("Explorer")}
+        print(json.dumps(result))
 
 
 if __name__ == "__main__":

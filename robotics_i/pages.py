@@ -24,6 +24,7 @@ __all__ = [
     "PROBLEMS",
     "QUESTIONS",
     "SOLUTION_KEYS",
+    "SVG_DECIMALS",
     "data_markdown",
     "data_rows",
     "figure_svg",
@@ -140,15 +141,31 @@ def _inline(text: str) -> str:
     return re.sub(r"\*\*([^*]+)\*\*", r"<strong>\1</strong>", out)
 
 
+#: Decimals kept in the coordinates of an inline figure, in points (0.1 pt is finer than any screen or printer).
+SVG_DECIMALS = 1
+
+
 def figure_svg(fig: Any, alt: str) -> str:
-    """A matplotlib figure as inline SVG with an accessible name (the figure is closed)."""
+    """A matplotlib figure as inline SVG with an accessible name (the figure is closed).
+
+    Light, for pages that hold dozens of them (the practice pages): text as text in the page's font rather
+    than glyph outlines, coordinates to :data:`SVG_DECIMALS` decimals of a point, no indentation.
+    """
     from matplotlib import pyplot as plt
 
     buf = io.StringIO()
-    fig.savefig(buf, format="svg", metadata={"Date": None})
+    with plt.rc_context({"svg.fonttype": "none", "font.sans-serif": ["DejaVu Sans"]}):
+        fig.savefig(buf, format="svg", metadata={"Date": None})
     plt.close(fig)
     svg = buf.getvalue()
     svg = svg[svg.index("<svg") :]
+    digits = re.compile(rf"(\d\.\d{{{SVG_DECIMALS}}})\d+")
+    svg = re.sub(
+        r'(\s(?:d|x|y|x1|x2|y1|y2|transform|points)=")([^"]*)"',
+        lambda m: m.group(1) + digits.sub(r"\1", m.group(2)) + '"',
+        svg,
+    )  # geometry only, not text
+    svg = re.sub(r">\n\s*<", ">\n<", svg)
     svg = svg.replace("<svg ", f'<svg role="img" aria-label="{html.escape(alt)}" ', 1)
     return re.sub(r'(<svg[^>]*?) width="[^"]*" height="[^"]*"', r'\1 style="max-width:100%;height:auto"', svg, count=1)
 

@@ -79,3 +79,22 @@ def test_animations_carry_the_motion_itself_and_need_no_network(results):
     d3 = _payload(arm3d_animation(results[2]))
     assert len(d3["t"]) == len(d3["links"]) and d3["t"][-1] == pytest.approx(results[2].traj.profile.T, abs=1e-5)
     assert len(d3["links"][0][0]["pts"]) == results[2].arm.link_points(results[2].q0).shape[0]
+
+
+def test_inline_figures_are_light_and_keep_their_text(results):
+    """The practice pages hold dozens of inline figures: text as text, geometry to 0.1 pt, the words intact."""
+    import io
+    import re
+
+    from robotics_i.pages import figure_svg, problem_figure
+
+    fig, alt = problem_figure("ex2", results[1])
+    full = io.StringIO()
+    fig.savefig(full, format="svg")
+    svg = figure_svg(fig, alt + " 0.12345 m")
+    assert f'aria-label="{alt} 0.12345 m"' in svg  # numbers in words are not rounded
+    texts = re.findall(r"<text[^>]*>([^<]*)", svg)
+    assert texts and any(re.fullmatch(r"[−-]?\d+\.\d+", t.strip()) for t in texts)  # tick labels as text
+    coords = re.findall(r'\sd="([^"]*)"', svg)
+    assert coords and not re.search(r"\d\.\d\d", " ".join(coords))
+    assert len(svg) < 0.7 * len(full.getvalue())
