@@ -313,14 +313,18 @@ def _arm3d(res: Ex3Result, followed: np.ndarray | None) -> Figure:
     for name, P in (("A", A), ("B", B)):
         ax.text(*P, f"  {name}", color="k", fontsize=14)
     allp = np.concatenate([pts, [A, B]])
-    lo, hi = allp.min(axis=0) - 0.15, allp.max(axis=0) + 0.15
+    _box3d(fig, ax, allp.min(axis=0) - 0.15, allp.max(axis=0) + 0.15, azim=-60, ncols=2)
+    return fig
+
+
+def _box3d(fig: Figure, ax: Any, lo: np.ndarray, hi: np.ndarray, *, azim: float, ncols: int) -> None:
+    """A 3D axes over the box ``lo``-``hi`` at true scale, labelled in m, and the legend below it."""
     ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xlabel="x [m]", ylabel="y [m]",
            zlabel="z [m]")  # fmt: skip
     ax.set_box_aspect(tuple(hi - lo))
     ax.locator_params(nbins=4)
-    ax.view_init(elev=22, azim=-60)
-    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=2, frameon=False)
-    return fig
+    ax.view_init(elev=22, azim=azim)
+    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=ncols, frameon=False)
 
 
 @_styled
@@ -434,11 +438,5 @@ def frames_figure(chain: SerialChain, q: np.ndarray, *, axis_length: float | Non
         ax.text(*(Fi[:3, 3] - 0.35 * L * (Fi[:3, 0] + Fi[:3, 1])), label, fontsize=12)
     for col, nm in zip((_RED, _GREEN, _BLUE), "xyz", strict=True):
         ax.plot([], [], color=col, lw=2, label=f"${nm}_i$")
-    lo, hi = o.min(axis=0) - L, o.max(axis=0) + L
-    ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]), xlabel="x [m]", ylabel="y [m]",
-           zlabel="z [m]")  # fmt: skip
-    ax.set_box_aspect(tuple(hi - lo))
-    ax.locator_params(nbins=4)
-    ax.view_init(elev=22, azim=-50)
-    fig.legend(*ax.get_legend_handles_labels(), loc="outside lower center", ncols=4, frameon=False)
+    _box3d(fig, ax, o.min(axis=0) - L, o.max(axis=0) + L, azim=-50, ncols=4)
     return fig

@@ -16,10 +16,9 @@ import sys
 from pathlib import Path
 
 import pytest
+from _common import ROOT, missing
 
-ROOT = Path(__file__).resolve().parents[2]
 STUDY = ROOT / "_build" / "study"
-REQUIRED = os.environ.get("ROBOTICS_I_STRICT") == "1"
 #: chapter -> (figures at least, what-if controls expected)
 CHAPTERS = {
     "ex1_uncertainty.ipynb": (2, True),
@@ -30,20 +29,14 @@ CHAPTERS = {
 }
 
 
-def _missing(reason: str):  # type: ignore[no-untyped-def]
-    if REQUIRED:
-        pytest.fail(reason)
-    pytest.skip(reason)
-
-
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory):
     if not (STUDY / "ex1_uncertainty.ipynb").exists():
-        _missing("the study copies are not built (run `make book`)")
+        missing("the study copies are not built (run `make book`)")
     if shutil.which("chromium") is None:
-        _missing("Debian's chromium is not installed (`make browser-deps`)")
+        missing("Debian's chromium is not installed (`make browser-deps`)")
     if importlib.util.find_spec("jupyterlab") is None:
-        _missing("JupyterLab is not installed (requirements/lab.txt; `make test` installs it)")
+        missing("JupyterLab is not installed (requirements/lab.txt; `make test` installs it)")
     out = tmp_path_factory.mktemp("lab") / "lab.json"
     script = Path(__file__).with_name("check_lab.py")
     inner = [sys.executable, str(script), str(STUDY), str(out), *CHAPTERS]

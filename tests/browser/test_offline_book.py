@@ -14,28 +14,19 @@ import sys
 from pathlib import Path
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
-HTML = ROOT / "_build" / "html"
-REQUIRED = os.environ.get("ROBOTICS_I_STRICT") == "1"
-
-
-def _missing(reason: str):  # type: ignore[no-untyped-def]
-    if REQUIRED:
-        pytest.fail(reason)
-    pytest.skip(reason)
+from _common import HTML, missing
 
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     if not (HTML / "book" / "index.html").exists():
-        _missing("the book is not built (run `make book`)")
+        missing("the book is not built (run `make book`)")
     if shutil.which("chromium") is None:
-        _missing("Debian's chromium is not installed (`make browser-deps`)")
+        missing("Debian's chromium is not installed (`make browser-deps`)")
     try:
         import playwright  # noqa: F401
     except ImportError:
-        _missing("playwright is not installed in this environment")
+        missing("playwright is not installed in this environment")
     out = tmp_path_factory.mktemp("browser") / "report.json"
     shots = os.environ.get("ROBOTICS_I_SCREENSHOTS")
     cmd = [sys.executable, str(Path(__file__).with_name("check_pages.py")), str(HTML), str(out)]
@@ -130,7 +121,7 @@ def test_answer_boxes_accept_the_right_answers_and_only_those(report, page, form
 
 def test_html_references_no_remote_resource():
     if not (HTML / "book" / "index.html").exists():
-        _missing("the book is not built (run `make book`)")
+        missing("the book is not built (run `make book`)")
     for page in HTML.rglob("*.html"):
         text = page.read_text(encoding="utf-8")
         for marker in ("cdn.jsdelivr", "unpkg.com", "cdnjs", "googleapis", "mathjax.org"):

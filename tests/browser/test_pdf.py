@@ -16,25 +16,17 @@ import sys
 from pathlib import Path
 
 import pytest
+from _common import HTML, missing
 
-ROOT = Path(__file__).resolve().parents[2]
-HTML = ROOT / "_build" / "html"
-REQUIRED = os.environ.get("ROBOTICS_I_STRICT") == "1"
 RAW_TEX = re.compile(r"\\\(|\\\[|\$\$|\\frac|\\mathrm|\\lVert|\\theta|\{glue|\{numref")
 CODE = re.compile(r"""\b(r|rf|f)["']|display\(|sp\.latex|print\(""")  # a line of a code cell (TeX in Python strings)
 RAW: list[str] = []  # the book's pages as pdftotext lays them out (set by the fixture)
 
 
-def _missing(reason: str):  # type: ignore[no-untyped-def]
-    if REQUIRED:
-        pytest.fail(reason)
-    pytest.skip(reason)
-
-
 def _needs_printing() -> None:
     for tool in ("chromium", "pdftotext"):
         if shutil.which(tool) is None:
-            _missing(f"{tool} is not installed (`make browser-deps`)")
+            missing(f"{tool} is not installed (`make browser-deps`)")
 
 
 def _run(*cmd: str) -> subprocess.CompletedProcess[str]:
@@ -53,7 +45,7 @@ def pages(pdf: Path, *, joined: bool = True) -> list[str]:
 @pytest.fixture(scope="module")
 def book(tmp_path_factory):
     if not (HTML / "book" / "index.html").exists():
-        _missing("the book is not built (run `make book`)")
+        missing("the book is not built (run `make book`)")
     _needs_printing()
     out = tmp_path_factory.mktemp("pdf") / "book.pdf"
     proc = _run(sys.executable, "-m", "robotics_i.paper", str(HTML), str(out))
