@@ -66,7 +66,10 @@ ENTRY_SNAP_TOL: float = 1e-15
 ROTATION_TOL: float = 1e-9
 
 #: Two candidate answers whose lengths (or angles) differ by at most this fraction are a tie; a point is on
-#: a boundary when its distance from it is at most this fraction of the workspace's outer radius.
+#: a boundary when its distance from it is at most this fraction of the workspace's outer radius.  Whether a
+#: chord of the RP workspace fits is decided on angles, relative to them (``w <= 2 arccos(r / R)`` within this
+#: fraction): a chord admitted within the tie enters the inner disk by at most about twice this fraction of
+#: the ring's thickness ``R - r``, however thin the ring.
 TIE_REL: float = 1e-9
 
 # --------------------------------------------------------------------------- timing

@@ -7,7 +7,7 @@ a circular sector when ``r_min = 0``).
 The longest segment contained in a sector of width ``w``, radii ``r < R`` (:func:`longest_segment`) is
 the longer of two candidate families, each in closed form:
 
-1. **corner to corner**: the outer chord (``2 R sin(w/2)``, inside when ``w <= pi`` and
+1. **corner to corner**: the outer chord (``2 R sin(w/2)``, inside when ``w < pi`` and
    ``R cos(w/2) >= r``), a radial edge (``R - r``), an outer corner to the opposite inner corner
    (inside when ``R cos w >= r``), or an outer corner to the apex when ``r = 0``;
 2. **tangent chord**: a chord of the outer circle tangent to the inner one, of length
@@ -32,6 +32,14 @@ the outer-to-inner diagonal is longer than it.  So a corner-to-corner segment wi
 The computation is done in a frame turned so that the sector is symmetric about the x axis, then turned
 back: the length and everything the timing uses depend only on the radii and the width, so turning or
 mirroring the joint range changes them by rounding at most.
+
+Which candidates fit is decided on angles: the outer chord clears the inner disk iff ``w <= 2 beta``, the
+diagonal iff ``w <= beta``, with ``beta = atan2(sqrt((R - r)(R + r)), r)`` (``arccos(r / R)`` without the
+cancellation of ``1 - r / R`` in a thin ring), each within the relative tie
+:data:`~robotics_i.tolerances.TIE_REL`; a chord admitted within the tie enters the inner disk by at most
+about ``2 TIE_REL (R - r)``, a fraction of the ring's thickness, however thin the ring.  Within the tie of
+``w = 2 beta`` the outer chord *is* the tangent chord: it is reported with the corners as its ends and the
+tangent line (at distance ``r`` from the base) as its path.
 """
 
 from __future__ import annotations
@@ -284,35 +292,52 @@ def longest_segment(ws: AnnularSector) -> Segment:
         raise v.InvalidParameterError("ws", f"must be an AnnularSector, got {type(ws).__name__}")
     R, r, w = ws.r_max, ws.r_min, ws.width
     half = 0.5 * w
+    gap = R - r  # the ring's thickness: exact when r >= R / 2 (Sterbenz), never from 1 - r / R
+    xe = math.sqrt(gap) * math.sqrt(R + r)  # sqrt(R^2 - r^2), half the tangent chord, no cancellation
+    beta = math.atan2(xe, r)  # arccos(r / R), accurate however thin the ring (and pi / 2 for r = 0)
+    # Which candidates fit is decided on angles, relative to them (TIE_REL): the outer chord clears the inner
+    # disk iff w <= 2 beta, the outer-to-inner diagonal iff w <= beta, the tangent chord fits iff w >= 2 beta.
+    # A chord admitted within the tie enters the inner disk by at most about 2 TIE_REL (R - r): the slack
+    # scales with the thickness of the ring, not with its radius.
+    tangent_fits = w >= 2 * beta * (1 - TIE_REL)
+    # at a width of pi (within the tie) the outer chord is a diameter through the base, the tangent chord of
+    # r = 0: the tangent family holds it (the chord of a width rounded below pi would pass the base by 1e-16 R)
+    chord_fits = not ws.full_turn and w <= 2 * beta * (1 + TIE_REL) and w < math.pi * (1 - TIE_REL)
+    diagonal_fits = not ws.full_turn and r > 0 and w <= beta * (1 + TIE_REL)
     # candidates in the centred frame (the sector spans [-w/2, w/2]): (length, family, end A, end B),
-    # each end (radius, angle, name)
+    # each end (radius, angle, name); ties go to the first (corner to corner)
     cands: list[tuple[float, str, tuple[float, float, str], tuple[float, float, str]]] = []
     if not ws.full_turn:
         lo_o, hi_o = (R, -half, "outer phi_min"), (R, half, "outer phi_max")
         lo_i = (r, -half, "inner phi_min") if r > 0 else (0.0, 0.0, "apex")
         hi_i = (r, half, "inner phi_max") if r > 0 else (0.0, 0.0, "apex")
-        if w <= math.pi and R * math.cos(half) >= r * (1 - TIE_REL):
+        if chord_fits:
             cands.append((2 * R * math.sin(half), "corner-corner", lo_o, hi_o))
-        cands.append((R - r, "corner-corner", lo_i, lo_o))
-        if r > 0 and w <= math.pi and R * math.cos(w) >= r * (1 - TIE_REL):
-            cands.append((math.sqrt((R - r) ** 2 + 4 * R * r * math.sin(half) ** 2), "corner-corner", lo_o, hi_i))
-    rho = r / R
-    beta = math.acos(rho)
-    if w >= 2 * beta * (1 - TIE_REL):
-        cands.append((2 * R * math.sqrt((1 - rho) * (1 + rho)), "tangent chord", (R, -beta, "chord -"),
-                      (R, beta, "chord +")))  # fmt: skip
+        cands.append((gap, "corner-corner", lo_i, lo_o))
+        if diagonal_fits:
+            cands.append((math.sqrt(gap**2 + 4 * R * r * math.sin(half) ** 2), "corner-corner", lo_o, hi_i))
+    if tangent_fits:
+        cands.append((2 * xe, "tangent chord", (R, -beta, "chord -"), (R, beta, "chord +")))
     best = max(c[0] for c in cands)
     length, family, e1, e2 = next(c for c in cands if c[0] >= best * (1 - TIE_REL))
     (rA, fA, nA), (rB, fB, nB) = sorted((e1, e2), key=lambda e: -math.inf if e[2] == "apex" else e[1])
-    if family == "tangent chord":  # exact: distance r_min, the foot at the middle of the range
-        xe = R * math.sqrt((1 - rho) * (1 + rho))
+    outer_chord = (nA, nB) == ("outer phi_min", "outer phi_max")
+    touch_foot = family == "tangent chord" or (outer_chord and tangent_fits)
+    if touch_foot:  # exact: distance r_min, the foot at the middle of the range (the tangent chord, or the
+        # outer chord within the tie of w = 2 beta, which is that chord)
         line = PolarLine(r, ws.phi_mid, 1, -xe, xe)
+    elif outer_chord:  # at distance R cos(w/2) = r + (R - r) - 2 R sin^2(w/4) >= r from the base
+        h = r + max(gap - 2 * R * math.sin(0.5 * half) ** 2, 0.0)
+        line = PolarLine(h, ws.phi_mid, 1, -R * math.sin(half), R * math.sin(half))
     elif rA == 0.0 or rB == 0.0:  # a radial edge from the apex
         line = PolarLine(0.0, ws.phi_mid + fB - 0.5 * math.pi, 1, 0.0, R)
-    else:
+    else:  # a radial edge or the diagonal: the sweep is at most beta < pi
         line = polar_line(rA, ws.phi_mid + fA, rB, ws.phi_mid + fB)
     polar = ((rA, ws.phi_mid + fA), (rB, ws.phi_mid + fB))
     A, B = (np.array([ri * math.cos(fi), ri * math.sin(fi)]) for ri, fi in polar)
-    on_inner = r > 0 and line.x_A <= 0.0 <= line.x_B and abs(line.h - r) <= TIE_REL * R
+    # the diagonal touches the inner circle only when it is tangent there (w = beta, within the tie)
+    on_inner = touch_foot or (
+        r > 0 and line.x_A <= 0.0 <= line.x_B and abs(line.h - r) <= TIE_REL * gap and diagonal_fits
+    )
     touch = line.point(0.0) if on_inner else None
     return Segment(A, B, float(length), family, touch, polar, line, (nA, nB))

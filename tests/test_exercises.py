@@ -6,16 +6,19 @@ the data changes the answers exactly as it must; every call has a time budget, s
 
 import math
 
+import mpmath
 import numpy as np
 import pytest
 from conftest import budget
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from test_timing import exact_time
 
 from robotics_i._validate import InvalidParameterError
 from robotics_i.exam import EX1, EX3, Ex1Data, Ex2Data, Ex3Data
 from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
 from robotics_i.kinematics import SingularConfigurationError, anthropomorphic_arm, anthropomorphic_inverse
+from robotics_i.tolerances import EXACT_REL
 
 DEG = math.pi / 180
 
@@ -129,6 +132,24 @@ def test_ex2_wide_sector_with_a_tiny_inner_radius(r_min):
     assert sweep == pytest.approx(math.pi, abs=1e-6)
     assert res.timing.T >= sweep / (40 * DEG) * (1 - 1e-12)
     assert res.limiting_joints == (0, 1)
+
+
+@pytest.mark.parametrize("r, R, w_deg", [
+    (0.999999999999, 1.0, 0.0046),  # a thin ring, wide enough for the tangent chord only
+    (2.9999999999999996, 3.0, 360.0),  # the thinnest ring of floats
+    (0.996194698191365, 1.0, 10.0),  # just wide enough for the tangent chord
+    (1e-20, 1.0, 180.0),  # half a turn about a tiny hole (was refused, naming an internal "phi_B")
+])  # fmt: skip
+def test_ex2_thin_rings_and_half_turns_are_timed_on_the_tangent_chord(r, R, w_deg):
+    V1, V2 = 40 * DEG, 1.5
+    res = solved2(Ex2Data((0.0, 2 * math.pi if w_deg == 360 else w_deg * DEG), (r, R), (V1, V2)))
+    mpmath.mp.dps = 50
+    xe = mpmath.sqrt((mpmath.mpf(R) - r) * (mpmath.mpf(R) + r))  # the tangent chord's half length
+    assert res.segment.family == "tangent chord"
+    assert res.segment.length == pytest.approx(float(2 * xe), rel=EXACT_REL)
+    assert res.timing.T == pytest.approx(exact_time(r, -xe, xe, V1, V2), rel=EXACT_REL)
+    if r > 0.5:  # joint 1 limits all along: T = 2 arccos(r/R) / V1
+        assert res.timing.T == pytest.approx(float(2 * mpmath.acos(mpmath.mpf(r) / R) / V1), rel=EXACT_REL)
 
 
 # --------------------------------------------------------------------------- exercise 3

@@ -1,11 +1,13 @@
 """The RP workspace and its longest straight segment, against an independent brute-force search."""
 
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from robotics_i._validate import InvalidParameterError
+from robotics_i.tolerances import EXACT_REL, TIE_REL
 from robotics_i.workspace import AnnularSector, longest_segment, polar_line
 
 
@@ -180,3 +182,35 @@ def test_polar_line_of_two_points():
     assert back.sigma == -1 and back.h == pytest.approx(ln.h)
     with pytest.raises(InvalidParameterError, match="phi_B"):
         polar_line(1.0, 0.0, 1.0, np.pi)
+
+
+def segment_distance_from_base(A, B):
+    """The distance of the segment A-B from the origin, in 50-digit arithmetic from the floats A, B."""
+    mpmath.mp.dps = 50
+    a, b = [mpmath.mpf(float(x)) for x in A], [mpmath.mpf(float(x)) for x in B]
+    d = [b[0] - a[0], b[1] - a[1]]
+    t = min(max(-(a[0] * d[0] + a[1] * d[1]) / (d[0] ** 2 + d[1] ** 2), 0), 1)
+    return mpmath.hypot(a[0] + t * d[0], a[1] + t * d[1])
+
+
+THIN = [
+    (0.999999999999, 1.0, 0.0046),  # the outer chord of this thin ring would leave it (28 times too long)
+    (2.9999999999999996, 3.0, 360.0),  # the thinnest ring of floats: 1 - r/R rounds to 3/4 of its value
+    (0.996194698191365, 1.0, 10.0),  # the outer chord would enter the hole by 1e-10 m (a ring 3.8e-3 m thick)
+    (1e-20, 1.0, 180.0),  # half a turn about a tiny hole: the outer chord would be a diameter through it
+]
+
+
+@pytest.mark.parametrize("r, R, w_deg", THIN)
+def test_a_thin_ring_or_a_half_turn_holds_only_its_tangent_chord(r, R, w_deg):
+    seg = longest_segment(AnnularSector(r, R, 0.0, 2 * np.pi if w_deg == 360 else np.radians(w_deg)))
+    mpmath.mp.dps = 50
+    exact = 2 * mpmath.sqrt((mpmath.mpf(R) - r) * (mpmath.mpf(R) + r))  # the chord tangent to the inner circle
+    assert seg.family == "tangent chord"
+    assert seg.length == pytest.approx(float(exact), rel=EXACT_REL)
+    # it stays in the ring: it enters the hole by a fraction of the ring's thickness at most (the tie), and
+    # by the rounding of its ends' coordinates
+    ulp = 4 * np.finfo(float).eps * R
+    depth = float(r - segment_distance_from_base(seg.A, seg.B))
+    assert depth <= 2 * TIE_REL * (R - r) + ulp, f"enters the hole by {depth:.3g} m"
+    assert max(np.hypot(*seg.A), np.hypot(*seg.B)) <= R + ulp
