@@ -2,7 +2,8 @@
 and ``sheet``.
 
 Every option defaults to the exam's datum.  Lengths are in m, angles in degrees on the command line
-(reduced to one turn exactly, then converted to radians once, here), and the JSON output is in SI units
+(reduced to one turn exactly, then converted to radians once, here; exercise 2 reports joint 1's values in
+the turns of the range given), and the JSON output is in SI units
 (lengths in m, angles in rad) except keys ending in ``_mm``; it renders the exercise's table of
 quantities (:mod:`robotics_i.quantities`).  Every numeric option accepts every spelling of a number that
 Python's ``float`` accepts (``-6e1``, ``1_000``, ``.5``); bad input prints one line naming the option and
@@ -102,14 +103,19 @@ _pulses = _integer(1, MAX_PULSES)
 _seed = _integer(0, 2**63 - 1)
 
 
-def _deg_to_rad(x: float) -> float:
-    """Degrees to radians, after an exact reduction to one turn (``math.fmod`` is exact)."""
+def _reduce_deg(x: float) -> float:
+    """``x`` (deg) less a whole number of turns, in ``(-180, 180]``, exactly (``math.fmod`` is exact)."""
     r = math.fmod(x, 360.0)
     if r > 180.0:
         r -= 360.0
     elif r <= -180.0:
         r += 360.0
-    return r * DEG
+    return r
+
+
+def _deg_to_rad(x: float) -> float:
+    """Degrees to radians, after an exact reduction to one turn."""
+    return _reduce_deg(x) * DEG
 
 
 def _range_to_rad(lo: float, hi: float) -> tuple[float, float]:
@@ -117,6 +123,41 @@ def _range_to_rad(lo: float, hi: float) -> tuple[float, float]:
     width = hi - lo
     lo_r = _deg_to_rad(lo)
     return lo_r, lo_r + width * DEG
+
+
+def _turns_off(lo: float) -> float:
+    """The whole turns (rad) that :func:`_range_to_rad` took off a range starting at ``lo`` (deg)."""
+    return round((lo - _reduce_deg(lo)) / 360.0) * 2.0 * math.pi
+
+
+def _ex2_in_user_turns(res: Any, lo_deg: float) -> Any:
+    """Exercise 2 solved on the range reduced to one turn, with joint 1's values in the user's own turns."""
+    from dataclasses import replace
+
+    shift = _turns_off(lo_deg)
+    if shift == 0.0:
+        return res
+    move = [shift, 0.0]
+    return replace(res, q_A=res.q_A + move, q_E=res.q_E + move, q_B=res.q_B + move)
+
+
+def _v1_rad_s(v_deg_s: float) -> float:
+    """``--v1-deg-s`` in rad/s, checked against the solvers' magnitude domain, reported in deg/s."""
+    from decimal import ROUND_CEILING, ROUND_FLOOR, Decimal, localcontext
+
+    from .tolerances import MAGNITUDE
+
+    x = v_deg_s * DEG
+    lo, hi = MAGNITUDE
+    if not lo <= x <= hi:
+
+        def shown(limit: float, rounding: str) -> str:  # 6 digits, rounded into the range
+            with localcontext(prec=6, rounding=rounding):
+                return f"{float(+Decimal(limit / DEG)):g}"
+
+        _fail("--v1-deg-s", f"must lie in [{shown(lo, ROUND_CEILING)}, {shown(hi, ROUND_FLOOR)}] deg/s "
+                            f"({lo:g} to {hi:g} rad/s), got {v_deg_s!r}")  # fmt: skip
+    return x
 
 
 # the solvers name their parameters; the command line reports them under the option that set them
@@ -317,7 +358,7 @@ def _data(args: argparse.Namespace) -> Ex1Data | Ex2Data | Ex3Data:
         lo, hi = args.q1_range_deg
         if not lo < hi or hi - lo > 360:
             _fail("--q1-range-deg", f"needs LO < HI and HI - LO <= 360, got {lo:g} {hi:g}")
-        return Ex2Data(_range_to_rad(lo, hi), tuple(args.q2_range), (args.v1_deg_s * DEG, args.v2))
+        return Ex2Data(_range_to_rad(lo, hi), tuple(args.q2_range), (_v1_rad_s(args.v1_deg_s), args.v2))
     arm = args.arm_chain
     types = "RRR" if arm is None else arm.joint_types
     if arm is not None:
@@ -434,7 +475,10 @@ def _main(argv: Sequence[str] | None) -> int:
         return _kinematics(args)
     args.arm_chain = _load_arm(args.arm, "--arm") if getattr(args, "arm", None) is not None else None
     try:
-        out = _render(args.exercise, _solved(args.exercise, _data(args), args.arm_chain), args.json)
+        res = _solved(args.exercise, _data(args), args.arm_chain)
+        if args.exercise == "ex2":  # the joint values in the turns of the range given, not of its reduction
+            res = _ex2_in_user_turns(res, args.q1_range_deg[0])
+        out = _render(args.exercise, res, args.json)
     except SingularConfigurationError as exc:
         option = _OPTION.get(exc.parameter or "theta0", "--theta0-deg")
         message = str(exc)[len(exc.parameter or "q") + 2 :]

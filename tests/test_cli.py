@@ -1,16 +1,22 @@
 """The command line contract: solve ex1|ex2|ex3 (text and --json), check, and bad input."""
 
 import json
+import math
+import re
 import subprocess
 import sys
 from pathlib import Path
 
+import mpmath
 import numpy as np
 import pytest
 
 from robotics_i import check as check_module
 from robotics_i.cli import main
 from robotics_i.exam import STATED
+from robotics_i.tolerances import EXACT_REL
+
+DEG = math.pi / 180
 
 
 def run(capsys, *argv):
@@ -179,6 +185,29 @@ def test_huge_angles_are_reduced_exactly(capsys):
     _, far, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "3600000000000010", "3600000000000130", "--json")
     a, b = json.loads(ref), json.loads(far)
     assert b["T"] == pytest.approx(a["T"], rel=1e-12) and b["A"] == pytest.approx(a["A"], abs=1e-12)
+
+
+@pytest.mark.parametrize("lo, hi", [(-190, -70), (720, 840), (-370, -250), (10, 130)])
+def test_ex2_joint_values_are_reported_in_the_range_given(capsys, lo, hi):
+    # the range is reduced to one turn to be solved; the answers must come back in the user's own turns
+    _, out, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", str(lo), str(hi), "--json")
+    d = json.loads(out)
+    mpmath.mp.dps = 30
+    rad = [float(mpmath.mpf(x) * mpmath.pi / 180) for x in (lo, (lo + hi) / 2, hi)]  # the exam's shape: E mid-way
+    assert [d["q_A"][0], d["q_E"][0], d["q_B"][0]] == pytest.approx(rad, rel=EXACT_REL)
+    _, text, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", str(lo), str(hi))
+    assert f"q_A                                  ({lo:.4f} deg" in text and f"({hi:.4f} deg" in text
+
+
+def test_v1_out_of_range_is_reported_in_degrees_per_second(capsys):
+    code, _, err = run_exit(capsys, "solve", "ex2", "--v1-deg-s", "1e-100")
+    assert code == 2 and "--v1-deg-s" in err and "deg/s" in err and "got 1e-100" in err
+    lo, hi = (float(x) for x in re.search(r"\[(\S+), (\S+)\] deg/s", err).groups())
+    # the range shown is the one applied: its ends are accepted, a little beyond them is refused
+    for v, ok in ((lo, True), (hi, True), (lo * (1 - 1e-5), False), (hi * (1 + 1e-5), False)):
+        code, _, err = run_exit(capsys, "solve", "ex2", "--v1-deg-s", repr(v), "--json")
+        assert (code == 0) == ok, (v, err)
+    assert lo == pytest.approx(1e-100 / DEG, rel=1e-5) and hi == pytest.approx(1e100 / DEG, rel=1e-5)
 
 
 @pytest.mark.parametrize("argv", [
