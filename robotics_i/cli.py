@@ -80,17 +80,31 @@ _real = _number("(finite)")
 _fraction = _number("in (0, 1)", lambda x: 0 < x < 1)
 
 
+def _exact_integer(text: str) -> int | None:
+    """The integer ``text`` spells, in Python's own grammar, or None.
+
+    What ``int(text)`` accepts (``1_000``, ``+7``, surrounding spaces; not ``1__0``, ``_1`` or ``1_``), and a
+    float spelling of an integral value (``1e3``, ``8192.0``), read exactly: ``float`` decides the grammar,
+    the decimal value (not its rounding to a float) decides whether it is an integer.
+    """
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        float(text)
+        d = decimal.Decimal(text.strip())
+    except (ValueError, decimal.InvalidOperation):
+        return None
+    return int(d) if d.is_finite() and d == d.to_integral_value() else None
+
+
 def _integer(minimum: int, maximum: int | None = None) -> Callable[[str], int]:
     allowed = f"an integer from {minimum} to {maximum}" if maximum is not None else f"an integer >= {minimum}"
 
     def parse(text: str) -> int:
-        try:
-            d = decimal.Decimal(text.strip())
-            ok = d.is_finite() and d == d.to_integral_value()
-        except (decimal.InvalidOperation, ValueError):
-            ok = False
-        n = int(d) if ok else minimum - 1
-        if n < minimum or (maximum is not None and n > maximum):
+        n = _exact_integer(text)
+        if n is None or n < minimum or (maximum is not None and n > maximum):
             shown = text if len(text) <= 40 else f"a number of {len(text)} characters"
             raise argparse.ArgumentTypeError(f"must be {allowed}, got {shown!r}")
         return n
@@ -173,6 +187,34 @@ _OPTION = {
     "v_max": "--v-max", "a_max": "--a-max", "theta0": "--theta0-deg", "arm": "--arm", "fraction": "--fraction",
     "deadline_fraction_of_T": "--deadline-fraction-of-T", "deadline": "--deadline-fraction-of-T",
 }  # fmt: skip
+
+
+def _multi_value_options(parser: argparse.ArgumentParser) -> set[str]:
+    """The options of ``parser`` and its subcommands that take several values."""
+    out: set[str] = set()
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                out |= _multi_value_options(sub)
+        elif action.option_strings and action.nargs not in (None, "?", 0, 1):
+            out.update(action.option_strings)
+    return out
+
+
+def _split_joined(argv: Sequence[str], parser: argparse.ArgumentParser) -> list[str]:
+    """``--theta-deg=-6e1 10`` as ``--theta-deg -6e1 10``: the first value of a multi-value option may be joined.
+
+    argparse takes a value joined with ``=`` as the option's only one (and then reports the next value as an
+    unrecognised argument, naming no option); a negative first value stays a number (``_NegativeNumber``).
+    """
+    multi = _multi_value_options(parser)
+    out: list[str] = []
+    for k, token in enumerate(argv):
+        if token == "--":
+            return out + list(argv[k:])
+        name, eq, value = token.partition("=")
+        out += [name, value] if eq and name in multi else [token]
+    return out
 
 
 def _fail(option: str, message: str) -> NoReturn:
@@ -464,7 +506,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _main(argv: Sequence[str] | None) -> int:
     from ._validate import InvalidParameterError
 
-    args = _parser().parse_args(argv)
+    parser = _parser()
+    args = parser.parse_args(_split_joined(sys.argv[1:] if argv is None else argv, parser))
     if args.command == "check":
         return _check()
     if args.command == "variant":

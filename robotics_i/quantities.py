@@ -273,7 +273,7 @@ def _corners_rows(r: Any) -> list[tuple[str, str]]:
     for c in r.uncertainty.corners:
         sg = " ".join("+" if s > 0 else "-" for s in c.signs)
         dp = ", ".join(_num(x * 1e3, 4) for x in c.dp)
-        rows.append((f"corner ({sg}) J dtheta", f"({dp}) mm, |.| = {c.norm * 1e3:.4f} mm"))
+        rows.append((f"corner ({sg}) J dtheta", f"({dp}) mm, |.| = {_num(c.norm * 1e3, 4)} mm"))
     return rows
 
 

@@ -180,6 +180,61 @@ def test_numeric_options_take_any_spelling(capsys, argv):
     json.loads(out)
 
 
+INTEGER_OPTIONS = [  # (argv before the value, the JSON that shows the integer read)
+    (["solve", "ex1", "--pulses", "4096"], lambda d: round(2 * math.pi / d["dtheta"][0])),
+    (["solve", "ex1", "--quadrature"], lambda d: round(2 * math.pi / 8192 / d["dtheta"][0])),
+    (["variant", "ex1", "--seed"], lambda d: d["seed"]),
+]
+
+
+@pytest.mark.parametrize("where, read", INTEGER_OPTIONS, ids=["pulses", "quadrature", "seed"])
+@pytest.mark.parametrize("spelling", ["1__0", "_1", "1_", "4_", "_4", "0x4", "4.5", "4e-1", "4 4", "4j", "", "1_e1"])
+def test_integer_options_refuse_what_python_refuses(capsys, where, read, spelling):
+    with pytest.raises(ValueError):
+        int(spelling)  # the oracle: not an integer literal in Python's grammar...
+    if spelling not in ("4.5", "4e-1"):
+        with pytest.raises(ValueError):
+            float(spelling)  # ...nor a float spelling (4.5 and 4e-1 are, of values that are not integers)
+    argv = [*where[:3], spelling, *where[3:]] if where[0] == "solve" and where[2] == "--pulses" else [*where, spelling]
+    code, out, err = run_exit(capsys, *argv, "--json")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1 and where[2] in err
+
+
+@pytest.mark.parametrize("where, read", INTEGER_OPTIONS, ids=["pulses", "quadrature", "seed"])
+@pytest.mark.parametrize("spelling", ["4", "0_4", " 4 ", "+4", "4.0", "4e0", "0.4e1", "4_0e-1"])
+def test_integer_options_take_pythons_spellings_of_an_integer(capsys, where, read, spelling):
+    expected = int(float(spelling))  # the oracle: Python's reading of the spelling
+    argv = [*where[:3], spelling, *where[3:]] if where[0] == "solve" and where[2] == "--pulses" else [*where, spelling]
+    code, out, err = run_exit(capsys, *argv, "--json")
+    assert code == 0, err
+    assert read(json.loads(out)) == expected
+
+
+def test_corner_rows_show_tiny_errors_in_the_same_notation(capsys):
+    # arms of 1e-100 m: every corner's |J dtheta| in mm, against the 2R Jacobian written out here
+    _, out, _ = run_exit(capsys, "solve", "ex1", "--l1", "1e-100", "--l2", "1e-100")
+    l1 = l2 = 1e-100
+    q1, q2 = math.radians(45), math.radians(-60)
+    J = np.array([[-l1 * math.sin(q1) - l2 * math.sin(q1 + q2), -l2 * math.sin(q1 + q2)],
+                  [l1 * math.cos(q1) + l2 * math.cos(q1 + q2), l2 * math.cos(q1 + q2)]])  # fmt: skip
+    shown = [float(x) for x in re.findall(r"\|\.\| = (\S+) mm", out)]
+    want = [np.linalg.norm(J @ (np.array(sg) * [2 * math.pi / 8192, 2 * math.pi / 4096])) * 1e3
+            for sg in ((1, 1), (1, -1), (-1, 1), (-1, -1))]  # fmt: skip
+    assert shown == pytest.approx(want, rel=1e-4, abs=0)  # 5 significant digits shown
+
+
+@pytest.mark.parametrize("argv, key, want", [
+    (["solve", "ex1", "--theta-deg=-6e1", "10"], "q_hat", [-60 * DEG, 10 * DEG]),
+    (["solve", "ex1", "--pulses=4096", "8192"], "dtheta", [2 * math.pi / 4096, 2 * math.pi / 8192]),
+    (["solve", "ex2", "--q1-range-deg=-60", "60"], "A", [0.5, -math.sqrt(3) / 2]),
+    (["solve", "ex3", "--A=0", "-2", "0.5"], "T", math.sqrt(5) / 0.5 + 0.5 / 5.0),
+])  # fmt: skip
+def test_a_multi_value_option_may_join_its_first_value_with_an_equals_sign(capsys, argv, key, want):
+    code, out, err = run_exit(capsys, *argv, "--json")
+    assert code == 0, err
+    assert json.loads(out)[key] == pytest.approx(want, rel=EXACT_REL)
+
+
 def test_huge_angles_are_reduced_exactly(capsys):
     _, ref, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "10", "130", "--json")
     _, far, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "3600000000000010", "3600000000000130", "--json")
@@ -212,6 +267,7 @@ def test_v1_out_of_range_is_reported_in_degrees_per_second(capsys):
 
 @pytest.mark.parametrize("argv", [
     ["solve", "ex2", "--q1-range-deg", "0", "200", "--q2-range", "1e-13", "1"],
+    ["solve", "ex2", "--q1-range-deg", "0", "180", "--q2-range", "1e-20", "1"],
     ["solve", "ex2", "--q1-range-deg", "0", "360", "--q2-range", "1e-100", "1e100"],
     ["solve", "ex2", "--v1-deg-s", "1e-90", "--v2", "1e90"],
     ["solve", "ex1", "--pulses", "9007199254740992", "1"],

@@ -146,10 +146,11 @@ def test_ex2_thin_rings_and_half_turns_are_timed_on_the_tangent_chord(r, R, w_de
     mpmath.mp.dps = 50
     xe = mpmath.sqrt((mpmath.mpf(R) - r) * (mpmath.mpf(R) + r))  # the tangent chord's half length
     assert res.segment.family == "tangent chord"
-    assert res.segment.length == pytest.approx(float(2 * xe), rel=EXACT_REL)
-    assert res.timing.T == pytest.approx(exact_time(r, -xe, xe, V1, V2), rel=EXACT_REL)
+    assert res.segment.length == pytest.approx(float(2 * xe), rel=EXACT_REL, abs=0)
+    assert res.timing.T == pytest.approx(exact_time(r, -xe, xe, V1, V2), rel=EXACT_REL, abs=0)
     if r > 0.5:  # joint 1 limits all along: T = 2 arccos(r/R) / V1
-        assert res.timing.T == pytest.approx(float(2 * mpmath.acos(mpmath.mpf(r) / R) / V1), rel=EXACT_REL)
+        exact = 2 * mpmath.acos(mpmath.mpf(r) / R) / V1
+        assert res.timing.T == pytest.approx(float(exact), rel=EXACT_REL, abs=0)
 
 
 # --------------------------------------------------------------------------- exercise 3

@@ -207,7 +207,7 @@ def test_a_thin_ring_or_a_half_turn_holds_only_its_tangent_chord(r, R, w_deg):
     mpmath.mp.dps = 50
     exact = 2 * mpmath.sqrt((mpmath.mpf(R) - r) * (mpmath.mpf(R) + r))  # the chord tangent to the inner circle
     assert seg.family == "tangent chord"
-    assert seg.length == pytest.approx(float(exact), rel=EXACT_REL)
+    assert seg.length == pytest.approx(float(exact), rel=EXACT_REL, abs=0)
     # it stays in the ring: it enters the hole by a fraction of the ring's thickness at most (the tie), and
     # by the rounding of its ends' coordinates
     ulp = 4 * np.finfo(float).eps * R
