@@ -25,6 +25,7 @@ time scale.
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -226,7 +227,7 @@ def linear_trajectory(A: ArrayLike, B: ArrayLike, v_max: float, a_max: float) ->
     (4.5721, [1.0, 0.0, 0.5])
     """
     Aa, Ba = v.vector(A, "A", 3), v.vector(B, "B", 3)
-    L = float(np.linalg.norm(Ba - Aa))
+    L = math.hypot(*(Ba - Aa))  # no overflow: a path 1e200 m long is refused as such, not as inf
     if L == 0:
         raise v.InvalidParameterError("B", "must differ from A")
     return CartesianTrajectory(Aa, Ba, TrapezoidalProfile(L, v_max, a_max))

@@ -479,17 +479,18 @@ def _ex3_checked(data: Ex3Data, chain: SerialChain | None) -> _Checked:
     B = v.vector(data.B, "B", 3)
     if np.array_equal(A, B):
         raise v.InvalidParameterError("B", "must differ from A")
-    traj = linear_trajectory(A, B, v.magnitude(data.v_max, "v_max", "m/s"), v.magnitude(data.a_max, "a_max", "m/s^2"))
-    if chain is None:
+    if chain is None:  # before anything squares the coordinates: a point at 1e160 m is outside, not inf
         a2, a3 = arm.values[:2]
         lo, hi = abs(a2 - a3), a2 + a3
         S = arm.shoulder()
-        for name, P in (("A", traj.A), ("B", traj.B)):
-            r = float(np.linalg.norm(P - S))
+        for name, P in (("A", A), ("B", B)):
+            r = math.hypot(*(P - S))  # without overflow or underflow
             if not lo < r < hi:
                 raise v.InvalidParameterError(
                     name, f"outside the workspace: needs {lo:g} < |{name} - shoulder| < {hi:g} m, got {r:.6g}"
                 )
+    traj = linear_trajectory(A, B, v.magnitude(data.v_max, "v_max", "m/s"), v.magnitude(data.a_max, "a_max", "m/s^2"))
+    if chain is None:
         if not path_reach(traj, S)[0] > lo:
             raise v.InvalidParameterError("A, B", f"the path enters the inner hole |p| <= {lo:g} m of the workspace")
     q0 = v.vector(data.theta0, "theta0", 3)
@@ -555,10 +556,15 @@ def _chain_run(chain: SerialChain, arm: Arm, traj: CartesianTrajectory, K: NDArr
 
 
 def _sin_q3(r: float, a2: float, a3: float) -> float:
-    """``|sin q3|`` at distance ``r`` from the shoulder, from the margins to both spheres (no cancellation)."""
+    """``|sin q3|`` at distance ``r`` from the shoulder, from the margins to both spheres (no cancellation).
+
+    ``sin^2 q3 = (outer^2 - r^2)(r^2 - inner^2) / (2 a2 a3)^2``, each length divided by ``outer = a2 + a3``
+    first: a product of four lengths would underflow for an arm of 1e-81 m (overflow for 1e77 m).
+    """
     outer, inner = a2 + a3, abs(a2 - a3)
-    prod = max(outer - r, 0.0) * (outer + r) * max(r - inner, 0.0) * (r + inner)
-    return math.sqrt(prod) / (2.0 * a2 * a3)
+    out = math.sqrt(max(outer - r, 0.0) / outer) * math.sqrt((outer + r) / outer)
+    inn = math.sqrt(max(r - inner, 0.0) / outer) * math.sqrt((r + inner) / outer)
+    return out * inn / (2.0 * (a2 / outer) * (a3 / outer))
 
 
 def _regularity(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], e0: NDArray[np.float64],
@@ -643,8 +649,15 @@ def exact_run(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], q0: N
                          np.linalg.norm(p - arm.shoulder(), axis=1))  # fmt: skip
 
 
+def _norms(x: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The Euclidean norms of the rows of ``x`` without squaring them: ``|e| = 1e-201 m`` is kept, not 0."""
+    m = np.max(np.abs(x), axis=-1)
+    safe = np.where(m > 0.0, m, 1.0)
+    return np.asarray(np.linalg.norm(x / safe[..., None], axis=-1) * m, dtype=np.float64)
+
+
 def _max_ratio_after(run: ClosedLoopRun, deadline: float, n0: float) -> float:
-    n = np.linalg.norm(run.e, axis=1)
+    n = _norms(run.e)
     return float(n[run.t >= deadline * (1 - 1e-12)].max() / n0)
 
 
@@ -718,12 +731,12 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
         s3 = float(np.abs(np.sin(run.q[:, 2])).min())
         margins = (reg.path_dist_z0 or 0.0) / size, reg.path_sin_q3 or 0.0, (reg.motion_dist_z0 or 0.0) / size, s3
         reg = replace(reg, motion_sin_q3=s3, relative_margin=min(margins))
-    n0 = float(np.linalg.norm(e0))
+    n0 = float(_norms(e0))
     if zero:
         ratio = ratio_after = None
         meets = True
-    else:
-        ratio = float(np.linalg.norm(run.e[np.searchsorted(run.t, td)]) / n0)
+    else:  # |e(t)| / |e(0)| can be 1e-200: the norms are taken without squaring (which would underflow)
+        ratio = float(_norms(run.e[np.searchsorted(run.t, td)]) / n0)
         ratio_after = _max_ratio_after(run, td, n0)
         meets = ratio_after <= data.fraction * (1 + 1e-9)
     e_exact = closed_loop_error(np.diag(K), e0, run.t)

@@ -22,6 +22,7 @@ shoulder/elbow choice explicit).
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal
@@ -705,12 +706,15 @@ def anthropomorphic_inverse(
     pa = v.batch(p, "p", 3)
     sig_s = 1.0 if shoulder == "front" else -1.0
     sig_e = 1.0 if elbow == "down" else -1.0
-    cols = (pa[..., 0], pa[..., 1], pa[..., 2], *arm.values, sig_s, sig_e)
+    # in units of a power of two near the arm's size (an exact scaling): the formulas square squared lengths,
+    # which would overflow or underflow for arms far from 1 m
+    a2, a3, d1 = arm.values
+    k = math.ldexp(1.0, -math.frexp(a2 + a3)[1])
+    cols = (pa[..., 0] * k, pa[..., 1] * k, pa[..., 2] * k, a2 * k, a3 * k, d1 * k, sig_s, sig_e)
     if np.any(np.hypot(pa[..., 0], pa[..., 1]) == 0.0):
         raise UnreachablePointError("p: a point on the axis of joint 1 has no unique q1")
     cos3 = compiled("anthropomorphic_3r.inverse_c3")(*cols)
     if np.any(np.abs(cos3) > 1.0 + 1e-12):
-        a2, a3, _ = arm.values
         raise UnreachablePointError(
             f"p: outside the reachable shell {abs(a2 - a3):g} m <= |p - shoulder| <= {a2 + a3:g} m"
         )

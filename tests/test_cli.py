@@ -5,6 +5,7 @@ import math
 import re
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import mpmath
@@ -155,6 +156,18 @@ def test_bad_input_is_one_line_naming_the_option_exit_2(capsys, argv, option):
     code, out, err = run_exit(capsys, *argv)
     assert code == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and option in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("argv, option", [
+    (["--A", "1e160", "0", "0"], "--A"), (["--B", "1e200", "0", "0"], "--B"), (["--A", "1e300", "-2", "0.5"], "--A"),
+    (["--B", "-1e308", "0", "0"], "--B"),
+])  # fmt: skip
+def test_a_point_far_outside_the_workspace_is_refused_as_such(capsys, argv, option):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # squaring 1e160 m would overflow
+        code, out, err = run_exit(capsys, "solve", "ex3", *argv, "--json")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert f"argument {option}: outside the workspace" in err
 
 
 SPELLINGS = ["-6e1", "-6E+1", "-60.0", "-.6e2", "-6_0", " -60 ", "-0060", "-6e1\n"]

@@ -5,6 +5,7 @@ the data changes the answers exactly as it must; every call has a time budget, s
 """
 
 import math
+import warnings
 
 import mpmath
 import numpy as np
@@ -235,6 +236,33 @@ def test_ex3_turning_the_task_about_z0_changes_no_answer(data, turn):
     assert b.traj.profile.T == pytest.approx(a.traj.profile.T, rel=rel)
     assert b.joints_move == a.joints_move and b.joints_at_rest_at_start == a.joints_at_rest_at_start
     assert np.allclose(b.e0, Rz @ a.e0, atol=1e-12)
+
+
+@pytest.mark.parametrize("c", [10.0**-99.6, 1e-90, 1e-81, 1e77, 1e80, 10.0**99.3])
+def test_ex3_an_arm_at_the_ends_of_the_domain_answers_as_the_exams(c):
+    # every length (and speed, acceleration) times c: the same times, gains and verdicts, with no warning
+    scaled = {"a2": EX3.a2 * c, "a3": EX3.a3 * c, "A": tuple(np.array(EX3.A) * c), "B": tuple(np.array(EX3.B) * c),
+              "v_max": EX3.v_max * c, "a_max": EX3.a_max * c}  # fmt: skip
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an overflow or underflow in numpy is an error here
+        res = solve_ex3(Ex3Data(**{**EX3.__dict__, **scaled}), n_samples=301)
+    mpmath.mp.dps = 30
+    L = mpmath.sqrt(sum((mpmath.mpf(b) - a) ** 2 for a, b in zip(EX3.A, EX3.B, strict=True)))  # unscaled: 1 m, 0.5 m/s
+    T = L / mpmath.mpf(EX3.v_max) + mpmath.mpf(EX3.v_max) / EX3.a_max  # trapezoidal (L > v^2 / a)
+    k = -mpmath.log(mpmath.mpf(EX3.fraction)) / (mpmath.mpf(EX3.deadline_fraction_of_T) * T)
+    assert res.traj.profile.T == pytest.approx(float(T), rel=EXACT_REL, abs=0)
+    assert res.k_min[0] is None and res.k_min[2] is None
+    assert res.k_min[1] == pytest.approx(float(k), rel=EXACT_REL, abs=0)
+    assert res.e_ratio_at_deadline == pytest.approx(EX3.fraction, rel=EXACT_REL, abs=0)  # exp(-k t_d) = fraction
+    assert res.joints_move == (True, True, True) and res.joints_at_rest_at_start == (True, False, False)
+
+
+@pytest.mark.parametrize("fraction", [1e-100, 1e-200, 1e-300])
+def test_ex3_a_tiny_required_fraction_is_reported_not_rounded_to_zero(fraction):
+    # |e(t_d)| / |e(0)| = exp(-k t_d) = fraction exactly on every axis (equal gains): norms of 1e-201 m survive
+    res = solve_ex3(Ex3Data(fraction=fraction), n_samples=101)
+    assert res.e_ratio_at_deadline == pytest.approx(fraction, rel=EXACT_REL, abs=0)
+    assert res.e_ratio_after_deadline == pytest.approx(fraction, rel=EXACT_REL, abs=0) and res.meets_requirement
 
 
 def test_ex3_a_slow_motion_answers_as_the_exams():
