@@ -532,16 +532,32 @@ def closed_loop_error(K: ArrayLike, e0: ArrayLike, t: ArrayLike) -> NDArray[np.f
     return (np.exp(-np.outer(ta, lam)) * (W.T @ e)) @ W.T
 
 
+#: Most points :func:`min_over_time` evaluates while it certifies a minimum against its floor (a regular
+#: motion needs a few hundred beyond the grid; a motion grazing the floor within what the bounds resolve is
+#: reported as reaching it).
+MAX_SEARCH_POINTS = 200_000
+
+
 def min_over_time(f: Callable[[NDArray[np.float64]], NDArray[np.float64]], T: float,
                   lipschitz: Callable[[NDArray[np.float64]], NDArray[np.float64]], *, floor: float,
-                  extra: ArrayLike = (), n_grid: int = 2001) -> float:  # fmt: skip
-    """The minimum of ``f`` over ``[0, T]``, certified down to ``floor``.
+                  extra: ArrayLike = (), n_grid: int = 2001,
+                  derivative: Callable[[NDArray[np.float64]], NDArray[np.float64]] | None = None,
+                  curvature: Callable[[NDArray[np.float64]], NDArray[np.float64]] | None = None) -> float:  # fmt: skip
+    """The minimum of ``f`` over ``[0, T]``, certified against ``floor``.
 
-    ``f`` is sampled on a grid (``n_grid`` equal steps and the instants ``extra``); with
-    ``|f'| <= lipschitz(t_k)`` on the step starting at ``t_k`` (a non-increasing bound), no value on a
-    step can be below the smaller of its ends by more than ``lipschitz(t_k) * step / 2``.  Every step
-    where that bound reaches below ``floor`` is searched exactly (bounded Brent), so the answer is the
-    true minimum whenever it is below ``floor``, and an upper bound of it at least ``floor`` otherwise.
+    ``f`` is sampled on a grid (``n_grid`` equal steps and the instants ``extra``).  On the step ``[a, b]``
+    starting at ``t_k = a``, ``|f'| <= lipschitz(t_k)`` (a non-increasing bound) keeps ``f`` above
+    ``(f(a) + f(b)) / 2 - lipschitz(t_k) (b - a) / 2``; given ``derivative`` (``f'``) and ``curvature``
+    (a non-increasing bound of ``|f''|``), also above the larger of the two Taylor parabolas from ``a`` and
+    ``b``, a bound that tightens as the square of the step near a smooth minimum.  Only the steps whose
+    bound reaches ``floor`` are searched, all at once (each split in eight, the pieces bounded again, until
+    none reaches the floor), and the search stops at the first value found at or below ``floor``.
+
+    So: a value above ``floor`` certifies ``f > floor`` on the whole of ``[0, T]``; a value at or below it
+    is attained by ``f`` (or, when the bounds cannot resolve a minimum that grazes the floor within
+    :data:`MAX_SEARCH_POINTS` points, is the lower bound found, at or below the floor).  Either way the
+    value is then refined about the smallest sample (ten rounds of 33 samples, each bracket 16 times
+    narrower), so that it is the minimum to about ``1e-12`` of a step wherever ``f`` is smooth.
 
     Examples
     --------
@@ -551,12 +567,75 @@ def min_over_time(f: Callable[[NDArray[np.float64]], NDArray[np.float64]], T: fl
     ex = np.atleast_1d(np.asarray(extra, dtype=float))
     t = np.unique(np.concatenate([np.linspace(0.0, T, n_grid), ex[(ex > 0) & (ex < T)]]))
     y = f(t)
-    best = float(y.min())
-    low = np.minimum(y[:-1], y[1:]) - 0.5 * lipschitz(t[:-1]) * np.diff(t)
-    for k in np.flatnonzero(low < floor):
-        from scipy import optimize  # only when a step needs searching
-
-        r = optimize.minimize_scalar(lambda x: float(f(np.array([x]))[0]), bounds=(t[k], t[k + 1]), method="bounded",
-                                     options={"xatol": 1e-14 * max(T, 1e-300)})  # fmt: skip
-        best = min(best, float(r.fun))
+    k = int(np.argmin(y))
+    best = float(y[k])
+    bracket = (float(t[max(k - 1, 0)]), float(t[min(k + 1, t.size - 1)]))
+    if best > floor:
+        df, M = derivative, curvature
+        a, b, ya, yb = t[:-1], t[1:], y[:-1], y[1:]
+        da = db = ya  # (unused without a derivative)
+        if df is not None and M is not None:
+            d = df(t)
+            da, db = d[:-1], d[1:]
+        evaluated = t.size
+        while a.size:
+            lip, h = lipschitz(a), b - a
+            low = 0.5 * (ya + yb) - 0.5 * lip * h
+            if df is not None and M is not None:
+                low = np.maximum(low, _taylor_bound(h, ya, yb, da, db, M(a)))
+            keep = low <= floor
+            if not keep.any():
+                break  # certified: f > floor everywhere
+            a, b, ya, yb, h, low = a[keep], b[keep], ya[keep], yb[keep], h[keep], low[keep]
+            if df is not None:
+                da, db = da[keep], db[keep]
+            if evaluated + 7 * a.size > MAX_SEARCH_POINTS or np.any(h <= 8 * np.finfo(float).eps * np.abs(b)):
+                best = min(best, float(low.min()))  # unresolved: the bound reaches the floor
+                break
+            pts = a[:, None] + h[:, None] * (np.arange(1, 8) / 8.0)  # seven points inside each step
+            yp = f(pts.ravel()).reshape(pts.shape)
+            evaluated += pts.size
+            hit = np.unravel_index(int(np.argmin(yp)), yp.shape)
+            if yp[hit] <= floor:  # found: a value at or below the floor
+                best = float(yp[hit])
+                row, j = int(hit[0]), int(hit[1])
+                bracket = (float(a[row] + h[row] * j / 8.0), float(a[row] + h[row] * (j + 2) / 8.0))
+                break
+            ends = np.concatenate([a[:, None], pts, b[:, None]], axis=1)
+            vals = np.concatenate([ya[:, None], yp, yb[:, None]], axis=1)
+            a, b = ends[:, :-1].ravel(), ends[:, 1:].ravel()
+            ya, yb = vals[:, :-1].ravel(), vals[:, 1:].ravel()
+            if df is not None and M is not None:
+                dp = df(pts.ravel()).reshape(pts.shape)
+                ders = np.concatenate([da[:, None], dp, db[:, None]], axis=1)
+                da, db = ders[:, :-1].ravel(), ders[:, 1:].ravel()
+    lo, hi = bracket
+    for _ in range(10):  # zoom in on the smallest sample: 33 points a round, the bracket 16 times narrower
+        if not hi > lo:
+            break
+        x = np.linspace(lo, hi, 33)
+        yx = f(x)
+        i = int(np.argmin(yx))
+        best = min(best, float(yx[i]))
+        lo, hi = float(x[max(i - 1, 0)]), float(x[min(i + 1, 32)])
     return best
+
+
+def _taylor_bound(h: NDArray[np.float64], ya: NDArray[np.float64], yb: NDArray[np.float64], da: NDArray[np.float64],
+                  db: NDArray[np.float64], M: NDArray[np.float64]) -> NDArray[np.float64]:  # fmt: skip
+    """A lower bound of ``f`` on ``[a, a + h]`` from ``f``, ``f'`` at both ends and ``|f''| <= M``.
+
+    ``f`` is above both parabolas ``qa(x) = ya + da x - M x^2 / 2`` and ``qb(x) = yb - db (h - x) - M (h - x)^2 / 2``
+    (``x = t - a``), so above their pointwise maximum; its smallest value on ``[0, h]`` is at an end or where
+    they cross (``qa - qb`` is linear in ``x``).
+    """
+    at_a = np.maximum(ya, yb - db * h - 0.5 * M * h * h)
+    at_b = np.maximum(ya + da * h - 0.5 * M * h * h, yb)
+    slope = da - db - M * h  # d/dx (qa - qb)
+    offset = ya - yb + db * h + 0.5 * M * h * h  # (qa - qb)(0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = np.where(slope != 0.0, -offset / slope, -1.0)
+    inside = (x > 0.0) & (x < h)
+    xc = np.where(inside, x, 0.0)
+    cross = ya + da * xc - 0.5 * M * xc * xc
+    return np.where(inside, np.minimum(np.minimum(at_a, at_b), cross), np.minimum(at_a, at_b))

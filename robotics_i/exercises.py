@@ -308,10 +308,10 @@ class Regularity:
     path_reach, motion_reach : tuple of float
         Smallest and largest distance from the shoulder (m).
     path_sin_q3, motion_sin_q3 : float
-        Smallest ``|sin q3|`` (the elbow's distance from stretched or folded).  Along the motion the value
-        reported is the smallest over the simulated joint angles, which keep the digits that
-        ``|p - shoulder|`` loses next to a stretched elbow; the decision that no singularity is met is the
-        certified one above.
+        Smallest ``|sin q3|`` (the elbow's distance from stretched or folded).  Along the motion it is
+        measured from the margins ``(a2 + a3)^2 - r^2`` and ``r^2 - (a2 - a3)^2``, each written as its value at
+        ``theta(0)`` (from the joint angle) plus the motion since, which keeps the digits that
+        ``|p - shoulder|`` loses next to a stretched elbow (:func:`_motion_regularity`).
     relative_margin : float
         ``min(distance from the axis / arm size, |sin q3|)`` over the path and the motion: how close to
         singular, scale-free (singular at :data:`~robotics_i.tolerances.SINGULAR_REL` or below).
@@ -569,9 +569,10 @@ def _sin_q3(r: float, a2: float, a3: float) -> float:
 
 def _regularity(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], e0: NDArray[np.float64],
                 q0: NDArray[np.float64]) -> Regularity:  # fmt: skip
-    """Distances from the singular sets; :class:`SingularConfigurationError` naming the cause when one is met."""
+    """Distances from the singular sets (``K``: the gains, one per axis); :class:`SingularConfigurationError`
+    naming the cause when one is met."""
     a2, a3 = arm.values[:2]
-    size, inner, outer = a2 + a3, abs(a2 - a3), a2 + a3
+    size = a2 + a3
     S = arm.shoulder()
     if is_singular(arm.J(q0)):
         raise SingularConfigurationError(q0, float(arm.det_J(q0)), "the initial configuration is singular",
@@ -590,27 +591,100 @@ def _regularity(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], e0:
     path_s3, where = verdict(path_z0, reach)
     if where:
         raise SingularConfigurationError(q0, 0.0, f"the desired path meets {where}, a singularity", "A, B")
-    T = traj.profile.T
-    lam = np.linalg.eigvalsh(K)
-    e_norm = float(np.linalg.norm(e0))
-
-    def lip(t: NDArray[np.float64]) -> NDArray[np.float64]:  # |p_dot| <= |p_d_dot| + |K e(t)|, |e(t)| decays
-        return traj.profile.v_peak + lam[-1] * e_norm * np.exp(-lam[0] * t)
-
-    def p(t: NDArray[np.float64]) -> NDArray[np.float64]:
-        return traj.p_d(t) - closed_loop_error(K, e0, t)
-
-    band = 1e-3 * size  # near a boundary the minima are searched exactly
-    fast = np.geomspace(1e-3, 50.0, 400) / lam[0]  # resolves the decay of the initial error
-    z0 = min_over_time(lambda t: np.hypot(p(t)[:, 0], p(t)[:, 1]), T, lip, floor=band, extra=fast)
-    r_lo = min_over_time(lambda t: np.linalg.norm(p(t) - S, axis=1), T, lip, floor=inner + band, extra=fast)
-    r_hi = -min_over_time(lambda t: -np.linalg.norm(p(t) - S, axis=1), T, lip, floor=-(outer - band), extra=fast)
-    s3, where = verdict(z0, (r_lo, r_hi))
+    s3, z0, (r_lo, r_hi) = _motion_regularity(arm, traj, K, e0, q0)
+    where = "the axis of joint 1" if z0 <= SINGULAR_REL * size else None
+    if where is None and s3 <= SINGULAR_REL:
+        where = "a stretched or folded elbow (sin q3 = 0)"
     if where:
         raise SingularConfigurationError(q0, 0.0, f"the controlled motion from it meets {where}, a singularity",
                                          "theta0")  # fmt: skip
     margin = min(path_z0 / size, path_s3, z0 / size, s3)
     return Regularity(path_z0, reach, path_s3, z0, (r_lo, r_hi), s3, margin)
+
+
+def _motion_regularity(arm: Arm, traj: CartesianTrajectory, k: NDArray[np.float64], e0: NDArray[np.float64],
+                       q0: NDArray[np.float64]) -> tuple[float, float, tuple[float, float]]:  # fmt: skip
+    """The controlled motion's smallest ``|sin q3|``, smallest distance from the axis of joint 1 and range of
+    distances from the shoulder, minima over time certified against the singular tolerance.
+
+    With the gains ``k`` (one per axis) the motion is known in closed form, ``p(t) = p0 + d(t)`` with
+    ``d_i(t) = u_i s(t) + (1 - exp(-k_i t)) e_i(0)``, which keeps full precision near the start.  Next to a
+    stretched (folded) elbow the distance from the shoulder loses the digits of ``sin q3``
+    (``|sin q3| = 1e-9`` is ``1e-19`` of the reach), so the elbow is measured by
+    ``g_out = (a2 + a3)^2 - r^2`` and ``g_in = r^2 - (a2 - a3)^2``, each written as its value at ``q0``
+    (``4 a2 a3 sin^2(q3 / 2)``, ``4 a2 a3 cos^2(q3 / 2)``, from the joint angle) plus terms that carry
+    ``d(t)``; with ``F = min(g_out, g_in) / (a2 a3)``, ``|sin q3| = sqrt(F (4 - F)) / 2`` exactly.  The
+    distance from the axis is measured by ``rho^2``.  All three are smooth in ``t``, with derivatives in
+    closed form and second derivatives bounded through those of ``p``, axis by axis
+    (``|p_dot_i| <= |u_i| v_peak + k_i |e_i(0)| exp(-k_i t)``, ``|p_ddot_i| <= |u_i| a_max + k_i^2 |e_i(0)|
+    exp(-k_i t)``), so that :func:`~robotics_i.control.min_over_time` certifies each against its singular
+    threshold.  Everything is in units of the arm's size: the same computation at any scale.
+    """
+    a2, a3, _ = arm.values
+    size = a2 + a3
+    al, be = a2 / size, a3 / size
+    S = arm.shoulder()
+    P0 = (arm.p(q0) - S) / size  # where the motion starts, from the shoulder, in units of the size
+    g_out0 = 4.0 * al * be * math.sin(0.5 * q0[2]) ** 2  # (a2 + a3)^2 - r0^2, from the joint angle
+    g_in0 = 4.0 * al * be * math.cos(0.5 * q0[2]) ** 2  # r0^2 - (a2 - a3)^2
+    c0 = e0 / size
+    u, prof = traj.direction, traj.profile
+    v_peak, a_max, k_lo = prof.v_peak / size, prof.a_max / size, float(k.min())
+
+    def motion(t: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        d = np.multiply.outer(prof.s(t) / size, u) - np.expm1(-np.outer(t, k)) * c0
+        vel = np.multiply.outer(prof.sdot(t) / size, u) + np.exp(-np.outer(t, k)) * (k * c0)
+        return d, vel
+
+    def bounds(axes: slice) -> tuple[Callable[..., NDArray[np.float64]], Callable[..., NDArray[np.float64]]]:
+        """Non-increasing bounds of ``|p_dot|`` and ``|p_ddot|`` (in units of the size) on those axes."""
+        du, dv, da = float(np.linalg.norm(u[axes])), float(np.linalg.norm((k * c0)[axes])), float(
+            np.linalg.norm((k * k * c0)[axes]))  # fmt: skip
+        return (lambda t: du * v_peak + dv * np.exp(-k_lo * t)), (lambda t: du * a_max + da * np.exp(-k_lo * t))
+
+    T = prof.T
+    fast = np.geomspace(1e-3, 50.0, 400) / k_lo  # resolves the decay of the initial error
+    # thresholds: |sin q3| <= SINGULAR_REL iff F <= f_star; rho <= SINGULAR_REL size iff rho^2 <= SINGULAR_REL^2
+    f_star = 2.0 * SINGULAR_REL**2 / (1.0 + math.sqrt(1.0 - SINGULAR_REL**2))
+    # |p - S| and |p_xy| are at most these, in units of the size (p_d on the segment, |e_i(t)| <= |e_i(0)|)
+    r_b = max(float(np.linalg.norm(traj.A - S)), float(np.linalg.norm(traj.B - S))) / size + float(
+        np.linalg.norm(c0))  # fmt: skip
+    rho_b = max(float(np.linalg.norm(traj.A[:2])), float(np.linalg.norm(traj.B[:2]))) / size + float(
+        np.linalg.norm(c0[:2]))  # fmt: skip
+    vel3, acc3 = bounds(slice(0, 3))
+    mins = []
+    for sign, base in ((-1.0, g_out0), (1.0, g_in0)):  # g_out, then g_in
+
+        def val(t: NDArray[np.float64], sign: float = sign, base: float = base) -> NDArray[np.float64]:
+            d, _ = motion(t)
+            return base + sign * (2.0 * d @ P0 + np.einsum("ij,ij->i", d, d))
+
+        def der(t: NDArray[np.float64], sign: float = sign) -> NDArray[np.float64]:
+            d, vel = motion(t)
+            return sign * 2.0 * np.einsum("ij,ij->i", P0 + d, vel)
+
+        m = min_over_time(val, T, lambda t: 2.0 * r_b * vel3(t), floor=al * be * f_star, extra=fast,
+                          derivative=der, curvature=lambda t: 2.0 * (vel3(t) ** 2 + r_b * acc3(t)))  # fmt: skip
+        mins.append(m)
+
+    def rho2(t: NDArray[np.float64]) -> NDArray[np.float64]:  # distance from the axis, squared
+        d, _ = motion(t)
+        xy = P0[:2] + d[:, :2]
+        return np.einsum("ij,ij->i", xy, xy)
+
+    def rho2_der(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        d, vel = motion(t)
+        return 2.0 * np.einsum("ij,ij->i", P0[:2] + d[:, :2], vel[:, :2])
+
+    vel2, acc2 = bounds(slice(0, 2))
+    m_rho2 = min_over_time(rho2, T, lambda t: 2.0 * rho_b * vel2(t), floor=SINGULAR_REL**2, extra=fast,
+                           derivative=rho2_der, curvature=lambda t: 2.0 * (vel2(t) ** 2 + rho_b * acc2(t)))  # fmt: skip
+    F = max(min(mins) / (al * be), 0.0)
+    s3 = math.sqrt(max(F * (4.0 - F), 0.0)) / 2.0
+    z0 = math.sqrt(max(m_rho2, 0.0)) * size
+    r_hi = math.sqrt(max(1.0 - mins[0], 0.0)) * size
+    r_lo = math.sqrt(max((al - be) ** 2 + mins[1], 0.0)) * size
+    return s3, z0, (r_lo, r_hi)
 
 
 def exact_run(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], q0: NDArray[np.float64],
@@ -643,6 +717,8 @@ def exact_run(arm: Arm, traj: CartesianTrajectory, K: NDArray[np.float64], q0: N
                                 elbow="down" if np.sin(q0[2]) >= 0 else "up")  # fmt: skip
     q = np.unwrap(q, axis=0)
     q += np.round((q0 - q[0]) / (2 * np.pi)) * 2 * np.pi  # the turns of q0
+    if t[0] == 0.0:  # p(0) = f(q0): q0 itself, not its image through p (next to a stretched elbow p keeps few
+        q[0] = q0  # of the digits of q3)
     J = arm.J(q)
     qdot = np.asarray(np.linalg.solve(J, (traj.pd_dot(t) + K * e)[..., None])[..., 0], dtype=np.float64)
     return ClosedLoopRun(t, q, qdot, p, p_d, e, arm.det_J(q), np.hypot(p[:, 0], p[:, 1]),
@@ -725,12 +801,8 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
     if chain is not None:
         run, reg = _chain_run(chain, robot, traj, K, q0, e0, t, size)
     else:
-        reg = _regularity(robot, traj, np.diag(K), e0, q0)
+        reg = _regularity(robot, traj, K, e0, q0)
         run = simulate(robot, traj, K, q0, t_eval=t) if simulated else exact_run(robot, traj, K, q0, t)
-        # |sin q3| from the joint angles keeps the digits that |p - shoulder| loses next to a stretched elbow
-        s3 = float(np.abs(np.sin(run.q[:, 2])).min())
-        margins = (reg.path_dist_z0 or 0.0) / size, reg.path_sin_q3 or 0.0, (reg.motion_dist_z0 or 0.0) / size, s3
-        reg = replace(reg, motion_sin_q3=s3, relative_margin=min(margins))
     n0 = float(_norms(e0))
     if zero:
         ratio = ratio_after = None

@@ -140,6 +140,17 @@ def test_min_over_time_finds_a_narrow_dip_that_the_grid_misses():
     assert min_over_time(g, 1.0, lambda t: 1.0 + 0 * t, floor=0.5, n_grid=11) == pytest.approx(1.0)
 
 
+@pytest.mark.parametrize("gap", [1e-3, 1e-9, -1e-9])
+def test_min_over_time_certifies_a_smooth_minimum_that_grazes_the_floor(gap):
+    # f(t) = (t - c)^2 + floor + gap: above the floor by gap everywhere, or below it near c
+    c, floor = 0.3141592653589793, 1e-6
+    f = lambda t: (t - c) ** 2 + floor + gap  # noqa: E731
+    fast = {"derivative": lambda t: 2 * (t - c), "curvature": lambda t: 2.0 + 0 * t}
+    m = min_over_time(f, 1.0, lambda t: 2.0 + 0 * t, floor=floor, n_grid=11, **fast)
+    assert (m > floor) == (gap > 0)
+    assert m == pytest.approx(floor + gap, rel=1e-9, abs=0) if gap > 0 else m <= floor
+
+
 def test_control_law_at_a_singularity_raises():
     law = kinematic_control_law(ARM, TRAJ, [1, 1, 1])
     with pytest.raises(SingularConfigurationError):

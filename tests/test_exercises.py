@@ -282,6 +282,89 @@ def test_ex3_a_start_next_to_the_stretched_arm_is_regular_and_answered():
     assert res.joints_at_rest_at_start == (True, False, False) and all(res.joints_move)
 
 
+def closed_form_reach(data, times):
+    """``|p(t) - shoulder|^2`` along the exact closed-loop motion ``p(t) = p_d(t) - exp(-k t) e(0)`` (the same
+    smallest gain ``k`` on every axis), in 40-digit arithmetic from the data alone: ``e(0) = A - f(theta0)``,
+    the gain and the trapezoid recomputed here."""
+    mpmath.mp.dps = 40
+    a2, a3 = mpmath.mpf(data.a2), mpmath.mpf(data.a3)
+    q1, q2, q3 = (mpmath.mpf(x) for x in data.theta0)
+    rho = a2 * mpmath.cos(q2) + a3 * mpmath.cos(q2 + q3)
+    p0 = [rho * mpmath.cos(q1), rho * mpmath.sin(q1), a2 * mpmath.sin(q2) + a3 * mpmath.sin(q2 + q3)]
+    A, B = [mpmath.mpf(x) for x in data.A], [mpmath.mpf(x) for x in data.B]
+    L = mpmath.sqrt(sum((b - a) ** 2 for a, b in zip(A, B, strict=True)))
+    vm, am = mpmath.mpf(data.v_max), mpmath.mpf(data.a_max)
+    T, Ts = L / vm + vm / am, vm / am  # trapezoidal (the data below have L > v^2 / a)
+    k = -mpmath.log(data.fraction) / (mpmath.mpf(data.deadline_fraction_of_T) * T)
+    out = []
+    for t in (mpmath.mpf(x) for x in times):
+        s = am * t * t / 2 if t < Ts else vm * (t - Ts / 2) if t < T - Ts else L - am * (T - t) ** 2 / 2
+        p = [a + (b - a) / L * s - (a - c) * mpmath.exp(-k * t) for a, b, c in zip(A, B, p0, strict=True)]
+        out.append(sum(x * x for x in p))
+    return out
+
+
+def closed_form_sin_q3(data, times):
+    """``|sin q3|`` along that motion: ``sqrt((outer^2 - r^2)(r^2 - inner^2)) / (2 a2 a3)``."""
+    a2, a3 = mpmath.mpf(data.a2), mpmath.mpf(data.a3)
+    return [mpmath.sqrt(((a2 + a3) ** 2 - r2) * (r2 - (a2 - a3) ** 2)) / (2 * a2 * a3)
+            for r2 in closed_form_reach(data, times)]  # fmt: skip
+
+
+@pytest.mark.parametrize("q3_deg", [1e-6, 1e-7])
+def test_ex3_a_start_a_micro_degree_from_stretched_is_regular_and_its_margin_exact(q3_deg):
+    # sin q3 = 1.7e-8 (1.7e-9): 17 (1.7) times the singular tolerance; |p - shoulder| keeps 1e-16 of 2.5 m, too
+    # few digits to tell it from stretched, so the margin must come from the joint angle
+    data = Ex3Data(theta0=(-math.pi / 2, 0.0, math.radians(q3_deg)))
+    with budget():
+        res = solve_ex3(data, n_samples=301)
+    times = np.concatenate([[0.0], np.geomspace(1e-12, 1.0, 60) * res.traj.profile.T])
+    exact = closed_form_sin_q3(data, times)
+    assert float(min(exact)) == pytest.approx(math.sin(math.radians(q3_deg)), rel=1e-6)  # at t = 0: moves away
+    assert res.regularity.motion_sin_q3 == pytest.approx(float(min(exact)), rel=1e-6, abs=0)
+    assert res.regularity.relative_margin == pytest.approx(float(min(exact)), rel=1e-6, abs=0)
+    assert res.min_abs_det_J > 0
+
+
+def _deg(*x):
+    return tuple(np.radians(x))
+
+
+SLOW = [  # data whose paths lie within 1e-3 of the arm's size from a singular set: regular, and quick
+    Ex3Data(A=(0.001, 0.0, 1.0), B=(0.001, 0.0, 2.0), theta0=_deg(0.0, 48.53307852102985, 138.59034901637858)),
+    Ex3Data(A=(1e-6, 0.0, 1.0), B=(1e-6, 0.0, 2.0), theta0=_deg(0.0, 48.59032059494603, 138.59037789070027)),
+    Ex3Data(
+        A=(2.499, -0.01, 0.0),
+        B=(2.499, 0.01, 0.0),
+        theta0=_deg(-0.22927360421737114, -1.309849643996155, 3.274838146390997),
+    ),
+]
+
+
+@pytest.mark.parametrize("data", SLOW, ids=["1e-3 m from the axis", "1e-6 m from the axis", "1e-3 m from stretched"])
+def test_ex3_a_motion_that_runs_near_a_singular_set_is_certified_quickly(data):
+    with budget(5.0):  # took 10 to 18 s when every step near a boundary was searched
+        res = solve_ex3(data)
+    # the motion starts on the path (theta0 is its inverse kinematics, to the 1e-14 printed): its closest
+    # approaches are the path's own: the xy projection's distance from the base, and its farther end
+    A, B = np.array(data.A), np.array(data.B)
+    d = (B - A)[:2]
+    foot = A[:2] + (np.clip(-(A[:2] @ d) / (d @ d), 0.0, 1.0) * d if d @ d > 0 else 0.0)
+    assert res.regularity.motion_dist_z0 == pytest.approx(math.hypot(*foot), rel=1e-6)
+    assert res.regularity.motion_reach[1] == pytest.approx(max(math.hypot(*A), math.hypot(*B)), rel=1e-6)
+
+
+def test_ex3_a_motion_into_the_inner_hole_is_refused_quickly():
+    # the error pulls the motion towards the base past the sphere |p| = a2 - a3 while the path is 0.02 m outside
+    th = _deg(-35.53767779197438, -11.672005624890595, 174.0062728237147)
+    data = Ex3Data(A=(0.52, -0.3, 0.0), B=(0.52, 0.3, 0.0), theta0=th, fraction=0.5, deadline_fraction_of_T=0.9)
+    T = 0.6 / 0.5 + 0.5 / 5.0
+    assert closed_form_reach(data, [T / 2])[0] < 0.5**2  # half-way, the exact motion is inside the hole
+    with pytest.raises(SingularConfigurationError) as info, budget(5.0):  # took 6 s
+        solve_ex3(data)
+    assert info.value.parameter == "theta0" and "stretched or folded" in str(info.value)
+
+
 @pytest.mark.parametrize("data, cause", [
     (Ex3Data(A=(-1.0, 0.0, 1.0), B=(1.0, 0.0, 1.0)), "A, B"),  # through the axis of joint 1
     (Ex3Data(A=(-1.0, 1e-12, 1.0), B=(1.0, 1e-12, 1.0)), "A, B"),  # within 1e-12 m of it
