@@ -32,6 +32,7 @@ exactly what the current expressions give.
 import math
 from typing import Any
 
+import mpmath
 import numpy
 '''
 

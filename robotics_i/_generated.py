@@ -10,6 +10,7 @@ exactly what the current expressions give.
 import math
 from typing import Any
 
+import mpmath
 import numpy
 
 def f_anthropomorphic_3r__J(q1, q2, q3, a2, a3, d1):
@@ -20,6 +21,16 @@ def f_anthropomorphic_3r__J(q1, q2, q3, a2, a3, d1):
     x4 = numpy.cos(q1)
     x5 = a3*numpy.sin(x1)
     x6 = a2*numpy.sin(q2) + x5
+    return [-x0*x3, -x4*x6, -x4*x5, x3*x4, -x0*x6, -x0*x5, 0, x3, x2]
+
+def f_anthropomorphic_3r__J_mp(q1, q2, q3, a2, a3, d1):
+    x0 = mpmath.sin(q1)
+    x1 = q2 + q3
+    x2 = a3*mpmath.cos(x1)
+    x3 = a2*mpmath.cos(q2) + x2
+    x4 = mpmath.cos(q1)
+    x5 = a3*mpmath.sin(x1)
+    x6 = a2*mpmath.sin(q2) + x5
     return [-x0*x3, -x4*x6, -x4*x5, x3*x4, -x0*x6, -x0*x5, 0, x3, x2]
 
 def f_anthropomorphic_3r__det_J(q1, q2, q3, a2, a3, d1):
@@ -38,6 +49,20 @@ def f_anthropomorphic_3r__dp(q1, q2, q3, dq1, dq2, dq3, a2, a3, d1):
     x9 = 2*a3*numpy.sin(x4 + x7)
     x10 = -x6*numpy.sin(x5) - x9*numpy.sin(x8)
     return [x10*numpy.cos(x3) - x2*numpy.sin(x1), x10*numpy.sin(x3) + x2*numpy.cos(x1), x6*numpy.cos(x5) + x9*numpy.cos(x8)]
+
+def f_anthropomorphic_3r__dp_mp(q1, q2, q3, dq1, dq2, dq3, a2, a3, d1):
+    x0 = (mpmath.mpf(1)/mpmath.mpf(2))*dq1
+    x1 = q1 + x0
+    x2 = 2*(a2*mpmath.cos(q2) + a3*mpmath.cos(q2 + q3))*mpmath.sin(x0)
+    x3 = dq1 + q1
+    x4 = (mpmath.mpf(1)/mpmath.mpf(2))*dq2
+    x5 = q2 + x4
+    x6 = 2*a2*mpmath.sin(x4)
+    x7 = (mpmath.mpf(1)/mpmath.mpf(2))*dq3
+    x8 = q3 + x5 + x7
+    x9 = 2*a3*mpmath.sin(x4 + x7)
+    x10 = -x6*mpmath.sin(x5) - x9*mpmath.sin(x8)
+    return [x10*mpmath.cos(x3) - x2*mpmath.sin(x1), x10*mpmath.sin(x3) + x2*mpmath.cos(x1), x6*mpmath.cos(x5) + x9*mpmath.cos(x8)]
 
 def f_anthropomorphic_3r__inverse(p_x, p_y, p_z, a2, a3, d1, sigma_s, sigma_e):
     x0 = -d1 + p_z
@@ -78,6 +103,11 @@ def f_anthropomorphic_3r__pJ(q1, q2, q3, a2, a3, d1):
     x8 = a2*math.sin(q2) + x7
     return [x4, x6, d1 + x8, -x6, -x0*x8, -x0*x7, x4, -x5*x8, -x5*x7, 0, x3, x2]
 
+def f_anthropomorphic_3r__p_mp(q1, q2, q3, a2, a3, d1):
+    x0 = q2 + q3
+    x1 = a2*mpmath.cos(q2) + a3*mpmath.cos(x0)
+    return [x1*mpmath.cos(q1), x1*mpmath.sin(q1), a2*mpmath.sin(q2) + a3*mpmath.sin(x0) + d1]
+
 def f_error_dynamics__k_min(epsilon, t_d):
     return [-numpy.log(epsilon)/t_d]
 
@@ -86,6 +116,12 @@ def f_planar_2r__J(q1, q2, l1, l2):
     x1 = l2*numpy.sin(x0)
     x2 = l2*numpy.cos(x0)
     return [-l1*numpy.sin(q1) - x1, -x1, l1*numpy.cos(q1) + x2, x2]
+
+def f_planar_2r__J_mp(q1, q2, l1, l2):
+    x0 = q1 + q2
+    x1 = l2*mpmath.sin(x0)
+    x2 = l2*mpmath.cos(x0)
+    return [-l1*mpmath.sin(q1) - x1, -x1, l1*mpmath.cos(q1) + x2, x2]
 
 def f_planar_2r__det_J(q1, q2, l1, l2):
     return [l1*l2*numpy.sin(q2)]
@@ -98,6 +134,15 @@ def f_planar_2r__dp(q1, q2, dq1, dq2, l1, l2):
     x4 = q2 + x1 + x3
     x5 = 2*l2*numpy.sin(x0 + x3)
     return [-x2*numpy.sin(x1) - x5*numpy.sin(x4), x2*numpy.cos(x1) + x5*numpy.cos(x4)]
+
+def f_planar_2r__dp_mp(q1, q2, dq1, dq2, l1, l2):
+    x0 = (mpmath.mpf(1)/mpmath.mpf(2))*dq1
+    x1 = q1 + x0
+    x2 = 2*l1*mpmath.sin(x0)
+    x3 = (mpmath.mpf(1)/mpmath.mpf(2))*dq2
+    x4 = q2 + x1 + x3
+    x5 = 2*l2*mpmath.sin(x0 + x3)
+    return [-x2*mpmath.sin(x1) - x5*mpmath.sin(x4), x2*mpmath.cos(x1) + x5*mpmath.cos(x4)]
 
 def f_planar_2r__origins(q1, q2, l1, l2):
     x0 = l1*numpy.cos(q1)
@@ -117,9 +162,18 @@ def f_planar_2r__pJ(q1, q2, l1, l2):
     x4 = l1*math.sin(q1) + x3
     return [x2, x4, -x4, -x3, x2, x1]
 
+def f_planar_2r__p_mp(q1, q2, l1, l2):
+    x0 = q1 + q2
+    return [l1*mpmath.cos(q1) + l2*mpmath.cos(x0), l1*mpmath.sin(q1) + l2*mpmath.sin(x0)]
+
 def f_planar_rp__J(q1, q2):
     x0 = numpy.sin(q1)
     x1 = numpy.cos(q1)
+    return [-q2*x0, x1, q2*x1, x0]
+
+def f_planar_rp__J_mp(q1, q2):
+    x0 = mpmath.sin(q1)
+    x1 = mpmath.cos(q1)
     return [-q2*x0, x1, q2*x1, x0]
 
 def f_planar_rp__det_J(q1, q2):
@@ -131,6 +185,13 @@ def f_planar_rp__dp(q1, q2, dq1, dq2):
     x2 = q1 + x1
     x3 = 2*q2*numpy.sin(x1)
     return [dq2*numpy.cos(x0) - x3*numpy.sin(x2), dq2*numpy.sin(x0) + x3*numpy.cos(x2)]
+
+def f_planar_rp__dp_mp(q1, q2, dq1, dq2):
+    x0 = dq1 + q1
+    x1 = (mpmath.mpf(1)/mpmath.mpf(2))*dq1
+    x2 = q1 + x1
+    x3 = 2*q2*mpmath.sin(x1)
+    return [dq2*mpmath.cos(x0) - x3*mpmath.sin(x2), dq2*mpmath.sin(x0) + x3*mpmath.cos(x2)]
 
 def f_planar_rp__inverse(p_x, p_y):
     return [numpy.arctan2(p_y, p_x), numpy.sqrt(p_x**2 + p_y**2)]
@@ -147,6 +208,9 @@ def f_planar_rp__pJ(q1, q2):
     x2 = math.sin(q1)
     x3 = q2*x2
     return [x1, x3, -x3, x0, x1, x2]
+
+def f_planar_rp__p_mp(q1, q2):
+    return [q2*mpmath.cos(q1), q2*mpmath.sin(q1)]
 
 def f_rp_closed_form(t, A_x, A_y, u_x, u_y, V_1, q_1A, sigma):
     x0 = V_1*sigma
@@ -197,27 +261,36 @@ def f_trapezoid__timing(L, v_max, a_max):
 
 FUNCTIONS: dict[str, Any] = {
     'anthropomorphic_3r.J': f_anthropomorphic_3r__J,
+    'anthropomorphic_3r.J_mp': f_anthropomorphic_3r__J_mp,
     'anthropomorphic_3r.det_J': f_anthropomorphic_3r__det_J,
     'anthropomorphic_3r.dp': f_anthropomorphic_3r__dp,
+    'anthropomorphic_3r.dp_mp': f_anthropomorphic_3r__dp_mp,
     'anthropomorphic_3r.inverse': f_anthropomorphic_3r__inverse,
     'anthropomorphic_3r.inverse_c3': f_anthropomorphic_3r__inverse_c3,
     'anthropomorphic_3r.origins': f_anthropomorphic_3r__origins,
     'anthropomorphic_3r.p': f_anthropomorphic_3r__p,
     'anthropomorphic_3r.pJ': f_anthropomorphic_3r__pJ,
+    'anthropomorphic_3r.p_mp': f_anthropomorphic_3r__p_mp,
     'error_dynamics.k_min': f_error_dynamics__k_min,
     'planar_2r.J': f_planar_2r__J,
+    'planar_2r.J_mp': f_planar_2r__J_mp,
     'planar_2r.det_J': f_planar_2r__det_J,
     'planar_2r.dp': f_planar_2r__dp,
+    'planar_2r.dp_mp': f_planar_2r__dp_mp,
     'planar_2r.origins': f_planar_2r__origins,
     'planar_2r.p': f_planar_2r__p,
     'planar_2r.pJ': f_planar_2r__pJ,
+    'planar_2r.p_mp': f_planar_2r__p_mp,
     'planar_rp.J': f_planar_rp__J,
+    'planar_rp.J_mp': f_planar_rp__J_mp,
     'planar_rp.det_J': f_planar_rp__det_J,
     'planar_rp.dp': f_planar_rp__dp,
+    'planar_rp.dp_mp': f_planar_rp__dp_mp,
     'planar_rp.inverse': f_planar_rp__inverse,
     'planar_rp.origins': f_planar_rp__origins,
     'planar_rp.p': f_planar_rp__p,
     'planar_rp.pJ': f_planar_rp__pJ,
+    'planar_rp.p_mp': f_planar_rp__p_mp,
     'rp_closed_form': f_rp_closed_form,
     'rp_line.dq': f_rp_line__dq,
     'rp_line.q': f_rp_line__q,
@@ -227,27 +300,36 @@ FUNCTIONS: dict[str, Any] = {
 }
 SHAPES: dict[str, Any] = {
     'anthropomorphic_3r.J': (3, 3),
+    'anthropomorphic_3r.J_mp': (3, 3),
     'anthropomorphic_3r.det_J': (),
     'anthropomorphic_3r.dp': (3, 1),
+    'anthropomorphic_3r.dp_mp': (3, 1),
     'anthropomorphic_3r.inverse': (3, 1),
     'anthropomorphic_3r.inverse_c3': (),
     'anthropomorphic_3r.origins': (3, 4),
     'anthropomorphic_3r.p': (3, 1),
     'anthropomorphic_3r.pJ': (12,),
+    'anthropomorphic_3r.p_mp': (3, 1),
     'error_dynamics.k_min': (),
     'planar_2r.J': (2, 2),
+    'planar_2r.J_mp': (2, 2),
     'planar_2r.det_J': (),
     'planar_2r.dp': (2, 1),
+    'planar_2r.dp_mp': (2, 1),
     'planar_2r.origins': (2, 3),
     'planar_2r.p': (2, 1),
     'planar_2r.pJ': (6,),
+    'planar_2r.p_mp': (2, 1),
     'planar_rp.J': (2, 2),
+    'planar_rp.J_mp': (2, 2),
     'planar_rp.det_J': (),
     'planar_rp.dp': (2, 1),
+    'planar_rp.dp_mp': (2, 1),
     'planar_rp.inverse': (2, 1),
     'planar_rp.origins': (2, 3),
     'planar_rp.p': (2, 1),
     'planar_rp.pJ': (6,),
+    'planar_rp.p_mp': (2, 1),
     'rp_closed_form': (5,),
     'rp_line.dq': (2, 1),
     'rp_line.q': (2, 1),
@@ -257,27 +339,36 @@ SHAPES: dict[str, Any] = {
 }
 KINDS: dict[str, Any] = {
     'anthropomorphic_3r.J': 'batch',
+    'anthropomorphic_3r.J_mp': 'mpmath',
     'anthropomorphic_3r.det_J': 'batch',
     'anthropomorphic_3r.dp': 'batch',
+    'anthropomorphic_3r.dp_mp': 'mpmath',
     'anthropomorphic_3r.inverse': 'batch',
     'anthropomorphic_3r.inverse_c3': 'batch',
     'anthropomorphic_3r.origins': 'batch',
     'anthropomorphic_3r.p': 'batch',
     'anthropomorphic_3r.pJ': 'point',
+    'anthropomorphic_3r.p_mp': 'mpmath',
     'error_dynamics.k_min': 'batch',
     'planar_2r.J': 'batch',
+    'planar_2r.J_mp': 'mpmath',
     'planar_2r.det_J': 'batch',
     'planar_2r.dp': 'batch',
+    'planar_2r.dp_mp': 'mpmath',
     'planar_2r.origins': 'batch',
     'planar_2r.p': 'batch',
     'planar_2r.pJ': 'point',
+    'planar_2r.p_mp': 'mpmath',
     'planar_rp.J': 'batch',
+    'planar_rp.J_mp': 'mpmath',
     'planar_rp.det_J': 'batch',
     'planar_rp.dp': 'batch',
+    'planar_rp.dp_mp': 'mpmath',
     'planar_rp.inverse': 'batch',
     'planar_rp.origins': 'batch',
     'planar_rp.p': 'batch',
     'planar_rp.pJ': 'point',
+    'planar_rp.p_mp': 'mpmath',
     'rp_closed_form': 'batch',
     'rp_line.dq': 'batch',
     'rp_line.q': 'batch',

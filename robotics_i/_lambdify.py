@@ -8,13 +8,15 @@ compiler at run time (a test regenerates the module and requires it to be identi
 returns the numeric function of a name: from the generated module, or, for a formula it does not hold,
 built from sympy on first use (correct, only slower).
 
-Two kinds of numeric function exist:
+Three kinds of numeric function exist:
 
 * ``"batch"``: numpy, broadcast over any batch of inputs, with the batch axes first, the layout used
   everywhere in the package: ``(..., rows, cols)`` for a matrix, ``(..., rows)`` for a column vector
   and ``(...)`` for a scalar;
 * ``"point"``: the ``math`` module on Python floats, returning the flat list of entries (for inner
-  loops such as the right-hand side of an ODE).
+  loops such as the right-hand side of an ODE);
+* ``"mpmath"``: the ``mpmath`` module on one point, returning the flat list of entries, evaluated at the
+  working precision of the caller (for the few values that must not lose digits to cancellation).
 
 :func:`vectorize` compiles an expression that is not registered (a model a user builds) in the batch
 layout.
@@ -33,9 +35,9 @@ from numpy.typing import NDArray
 if TYPE_CHECKING:
     import sympy as sp
 
-__all__ = ["FORMULAS", "compiled", "formula", "function_source", "vectorize"]
+__all__ = ["FORMULAS", "compiled", "formula", "function_source", "point_mpmath", "vectorize"]
 
-Kind = Literal["batch", "point"]
+Kind = Literal["batch", "point", "mpmath"]
 Builder = Callable[[], tuple[Any, Sequence[Any]]]
 
 #: name -> (builder returning ``(expression, arguments)``, kind)
@@ -73,12 +75,15 @@ def _entries(expr: Any) -> list[Any]:
 
 
 def _lambdify(args: Sequence[Any], entries: list[Any], kind: Kind) -> Callable[..., list[Any]]:
+    import mpmath
     import sympy as sp
     from sympy.printing.numpy import NumPyPrinter
-    from sympy.printing.pycode import PythonCodePrinter
+    from sympy.printing.pycode import MpmathPrinter, PythonCodePrinter
 
-    printer = (NumPyPrinter if kind == "batch" else PythonCodePrinter)({"fully_qualified_modules": True})
-    modules = [{"numpy": np}, "numpy"] if kind == "batch" else [{"math": math}, "math"]
+    printers = {"batch": NumPyPrinter, "point": PythonCodePrinter, "mpmath": MpmathPrinter}
+    printer = printers[kind]({"fully_qualified_modules": True})
+    modules = {"batch": [{"numpy": np}, "numpy"], "point": [{"math": math}, "math"],
+               "mpmath": [{"mpmath": mpmath}, "mpmath"]}[kind]  # fmt: skip
     return sp.lambdify(list(args), entries, modules=modules, cse=True, printer=printer, dummify=False)
 
 
@@ -142,7 +147,7 @@ def compiled(name: str) -> Callable[..., Any]:
         builder, kind = FORMULAS[name]
         expr, args = builder()
         raw, shape = _lambdify(args, _entries(expr), kind), _shape(expr)
-    return raw if kind == "point" else _batched(raw, shape)
+    return raw if kind in ("point", "mpmath") else _batched(raw, shape)
 
 
 def vectorize(expr: sp.Matrix | sp.Expr, args: Sequence[sp.Symbol]) -> Callable[..., NDArray[np.float64]]:
@@ -171,3 +176,18 @@ def vectorize(expr: sp.Matrix | sp.Expr, args: Sequence[sp.Symbol]) -> Callable[
     [[1.0, 1.0], [4.0, 1.0]]
     """
     return _batched(_lambdify(args, _entries(expr), "batch"), _shape(expr))
+
+
+def point_mpmath(expr: sp.Matrix | sp.Expr, args: Sequence[sp.Symbol]) -> Callable[..., list[Any]]:
+    """Compile ``expr`` into a function of one point on mpmath numbers, returning the flat list of entries.
+
+    Examples
+    --------
+    >>> import mpmath
+    >>> import sympy as sp
+    >>> x = sp.Symbol("x")
+    >>> with mpmath.workdps(40):  # cos(x) - 1 keeps 20 of the 40 digits, where a double keeps none
+    ...     print(mpmath.nstr(point_mpmath(sp.Matrix([sp.cos(x) - 1]), [x])(mpmath.mpf("1e-10"))[0], 15))
+    -5.0e-21
+    """
+    return _lambdify(args, _entries(expr), "mpmath")

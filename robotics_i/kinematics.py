@@ -31,8 +31,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
-from ._lambdify import compiled, formula, vectorize
-from .tolerances import SINGULAR_REL
+from ._lambdify import compiled, formula, point_mpmath, vectorize
+from .tolerances import QUARTER_TURN_ULP, SINGULAR_REL
 
 if TYPE_CHECKING:
     import sympy as sp
@@ -283,6 +283,16 @@ class KinematicModel:
     def _numeric(self, what: What) -> Callable[..., NDArray[np.float64]]:
         return vectorize(*self.expression(what))
 
+    def numeric_mpmath(self, what: Literal["p", "J", "dp"]) -> Callable[..., list[Any]]:
+        """Function ``g(q_1, ..., q_n, [dq_1, ..., dq_n,] param_1, ...)`` of one point on mpmath numbers."""
+        if self.key is not None:
+            return compiled(f"{self.key}.{what}_mp")
+        return self._numeric_mpmath(what)
+
+    @functools.cache  # noqa: B019
+    def _numeric_mpmath(self, what: Literal["p", "J", "dp"]) -> Callable[..., list[Any]]:
+        return point_mpmath(*self.expression(what))
+
     def numeric_point(self) -> Callable[..., list[float]]:
         """Scalar numeric function ``(q_1, ..., q_n, param_1, ...) -> [*p, *J]`` (``math`` module, one cse)."""
         if self.key is not None:
@@ -297,7 +307,8 @@ class KinematicModel:
 
 
 def _register(key: str, factory: Callable[[], KinematicModel], *, point: bool = False) -> None:
-    """Register the formulas of a named (square) model: ``key.p``, ``.J``, ``.det_J``, ``.origins``, ``.dp``.
+    """Register the formulas of a named (square) model: ``key.p``, ``.J``, ``.det_J``, ``.origins``, ``.dp``,
+    and ``key.p_mp``, ``.J_mp``, ``.dp_mp`` on mpmath numbers.
 
     With ``point``, also ``key.pJ``: ``f`` and ``J`` together on floats (the ``math`` module).
     """
@@ -308,6 +319,8 @@ def _register(key: str, factory: Callable[[], KinematicModel], *, point: bool = 
     whats: tuple[What, ...] = ("p", "J", "det_J", "origins", "dp")
     for what in whats:
         formula(f"{key}.{what}")(builder(what))
+    for what in ("p", "J", "dp"):  # the same on mpmath numbers, for Arm.precise
+        formula(f"{key}.{what}_mp", kind="mpmath")(builder(what))
     if point:
 
         def pj() -> tuple[list[Any], tuple[Any, ...]]:
@@ -376,6 +389,36 @@ class Arm:
         cols = [qa[..., i] for i in range(self.model.n)] + [da[..., i] for i in range(self.model.n)]
         return self.model.numeric("dp")(*cols, *self.values)
 
+    def precise(self, what: Literal["p", "J", "dp"], q: ArrayLike, dq: ArrayLike | None = None) -> NDArray[np.float64]:
+        """``f(q)``, ``J(q)`` or ``f(q + dq) - f(q)`` at one configuration, to the last digit.
+
+        Evaluated with :data:`PRECISE_DIGITS` significant digits (mpmath) and rounded once, so that no digit
+        is lost to cancellation, as in the first column ``-(l1 sin q1 + l2 sin(q1 + q2))`` of the 2R arm's
+        Jacobian at a folded elbow.  A revolute joint's value (or increment) within
+        :data:`~robotics_i.tolerances.QUARTER_TURN_ULP` units in the last place of a multiple of ``pi / 2``
+        is taken as that multiple: 180 deg in radians is ``pi`` rounded, whose sine is ``1.2e-16``, not 0.
+
+        Examples
+        --------
+        >>> arm = planar_2r_arm(1.0, 1.0)
+        >>> arm.J([0.0, np.pi])[0].tolist(), arm.precise("J", [0.0, np.pi])[0].tolist()
+        ([-1.2246467991473532e-16, -1.2246467991473532e-16], [0.0, 0.0])
+        """
+        import mpmath
+
+        n = self.model.n
+        cols = list(v.vector(q, "q", n)) + ([] if dq is None else list(v.vector(dq, "dq", n)))
+        kinds = self.model.joints * (1 if dq is None else 2)
+        fn = _exact_trig(self.model.numeric_mpmath(what))
+        # increments far below the angles they add to need as many more digits (f(q + dq) - f(q) keeps them)
+        small = [abs(float(x)) for x in cols[n:] if x != 0]
+        extra = max(0, math.ceil(-math.log10(min(small)))) if small else 0
+        with mpmath.workdps(PRECISE_DIGITS + extra):
+            args = [_exact_angle(x) if j == "R" else mpmath.mpf(float(x)) for x, j in zip(cols, kinds, strict=True)]
+            out = fn(*args, *(mpmath.mpf(float(x)) for x in self.values))
+            vals = np.array([float(x) for x in out])
+        return vals.reshape(self.model.m, n) if what == "J" else vals
+
     def point_kinematics(self) -> Callable[[NDArray[np.float64]], tuple[NDArray[np.float64], NDArray[np.float64]]]:
         """A fast ``q -> (f(q), J(q))`` for one configuration, without input checks (for inner loops).
 
@@ -426,6 +469,57 @@ class Arm:
         qa = v.vector(q, "q", self.model.n)
         b = v.vector(rhs, "rhs", self.model.m)
         return solve_regular(self.J(qa), b, qa, tol)
+
+
+#: Significant digits of :meth:`Arm.precise`: far more than a double's 16, so that the cancellations of the
+#: formulas (of values cut down by a factor of up to 1e-20) leave its result correct to the last digit.
+PRECISE_DIGITS = 40
+
+
+def _exact_angle(x: float) -> Any:
+    """``x`` (rad) as an mpmath number: the exact multiple of ``pi / 2`` it rounds, or its own value."""
+    import mpmath
+
+    k = round(x / (0.5 * math.pi))
+    exact = k * mpmath.pi / 2
+    if abs(mpmath.mpf(float(x)) - exact) <= QUARTER_TURN_ULP * math.ulp(float(x)):
+        return exact
+    return mpmath.mpf(float(x))
+
+
+class _ExactQuarterTurns:
+    """The ``mpmath`` module, with ``sin`` and ``cos`` exact (0, 1 or -1) at sums of exact quarter turns."""
+
+    def __getattr__(self, name: str) -> Any:
+        import mpmath
+
+        return getattr(mpmath, name)
+
+    @staticmethod
+    def _at(x: Any, shift: int) -> Any:
+        import mpmath
+
+        k = int(mpmath.nint(x / (mpmath.pi / 2)))
+        # a nonzero multiple of pi/2 that the float angles' quarter turns sum to, up to the working precision
+        # (a float angle off a quarter turn is off by at least 1e-16 of it)
+        if k != 0 and abs(x - k * mpmath.pi / 2) <= abs(x) * mpmath.mpf(10) ** (8 - mpmath.mp.dps):
+            return mpmath.mpf((0, 1, 0, -1)[(k + shift) % 4])
+        return mpmath.sin(x) if shift == 0 else mpmath.cos(x)
+
+    def sin(self, x: Any) -> Any:
+        return self._at(x, 0)
+
+    def cos(self, x: Any) -> Any:
+        return self._at(x, 1)
+
+
+@functools.cache
+def _exact_trig(fn: Callable[..., list[Any]]) -> Callable[..., list[Any]]:
+    """``fn`` (a function on mpmath numbers) with its ``mpmath.sin``, ``mpmath.cos`` exact at quarter turns."""
+    import types
+
+    return types.FunctionType(fn.__code__, {**fn.__globals__, "mpmath": _ExactQuarterTurns()}, fn.__name__,
+                              fn.__defaults__, fn.__closure__)  # fmt: skip
 
 
 def is_singular(J: NDArray[np.float64], tol: float = SINGULAR_REL) -> bool:

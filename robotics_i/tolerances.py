@@ -23,6 +23,7 @@ __all__ = [
     "MAX_PULSES",
     "MAX_STIFFNESS",
     "MOTION_REL",
+    "QUARTER_TURN_ULP",
     "REST_REL",
     "ROTATION_TOL",
     "SHARE_TOL",
@@ -61,6 +62,12 @@ ANGLE_SNAP_TOL: float = 1e-12
 #: A base or tool entry this close to an integer is taken as that integer (rounding noise such as
 #: ``cos(pi/2) = 6e-17``; a deliberate 1e-12 is kept).
 ENTRY_SNAP_TOL: float = 1e-15
+
+#: A joint angle (rad) within this many units in the last place of a multiple of pi/2 is taken as that
+#: multiple where the kinematics are evaluated to the last digit (exercise 1): 90 or 180 deg converted to
+#: radians is that multiple rounded (``sin(pi rounded) = 1.2e-16``, not 0), and any conversion
+#: (``x * pi / 180``, ``math.radians``, ``numpy.radians``) lands within one unit of it.  Relative to the angle.
+QUARTER_TURN_ULP: int = 2
 
 #: Largest ``|R^T R - I|`` entry accepted for the rotation part of an arm's ``base`` and ``tool``.
 ROTATION_TOL: float = 1e-9

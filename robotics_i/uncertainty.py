@@ -11,8 +11,16 @@ the ``2^n`` vertices of the box: ``dq -> |J dq|`` is convex (a norm composed
 with a linear map) and a convex function on a polytope attains its maximum at
 a vertex.  The exact nonlinear displacement ``f(q_hat + dq) - f(q_hat)`` is
 evaluated at the same vertices as a check of the linearisation, from the
-model's cancellation-free increment (:meth:`robotics_i.kinematics.Arm.dp`), so
-that it keeps full precision however fine the encoders.
+model's cancellation-free increment, so that it keeps full precision however
+fine the encoders.
+
+``f(q_hat)``, ``J(q_hat)`` and (up to :data:`MAX_PRECISE_JOINTS` joints) the
+increments are evaluated to the last digit (:meth:`robotics_i.kinematics.Arm.precise`),
+with an angle that rounds a multiple of ``pi / 2`` taken as that multiple: at
+a folded elbow of equal links the first column of ``J`` vanishes, and the
+rounding of 180 deg to radians (or the cancellation in
+``l1 sin q1 + l2 sin(q1 + q2)``) would leave ``1e-16`` of it, which a coarse
+first encoder multiplies by up to ``2 pi``.
 """
 
 from __future__ import annotations
@@ -27,7 +35,14 @@ from . import _validate as v
 from .kinematics import Arm
 from .tolerances import MAX_PULSES
 
-__all__ = ["Corner", "UncertaintyResult", "encoder_resolution", "image_polygon", "worst_case_error"]
+__all__ = [
+    "MAX_PRECISE_JOINTS",
+    "Corner",
+    "UncertaintyResult",
+    "encoder_resolution",
+    "image_polygon",
+    "worst_case_error",
+]
 
 
 def encoder_resolution(pulses: ArrayLike, quadrature: int = 1) -> NDArray[np.float64]:
@@ -122,6 +137,11 @@ class UncertaintyResult:
     max_norm_nonlinear: float
 
 
+#: Most joints for which the nonlinear displacement at every corner of the joint box is evaluated to the last
+#: digit (:meth:`~robotics_i.kinematics.Arm.precise`, 2^n evaluations); beyond, in floating point.
+MAX_PRECISE_JOINTS = 6
+
+
 def worst_case_error(arm: Arm, q_hat: ArrayLike, resolution: ArrayLike) -> UncertaintyResult:
     """Exact worst case of ``|J(q_hat) dq|`` over ``|dq_i| <= resolution_i``.
 
@@ -152,12 +172,15 @@ def worst_case_error(arm: Arm, q_hat: ArrayLike, resolution: ArrayLike) -> Uncer
     r = v.vector(resolution, "resolution", n)
     if np.any(r <= 0):
         raise v.InvalidParameterError("resolution", f"each entry must be > 0, got {r.tolist()}")
-    p_hat = arm.p(q)
-    Jq = arm.J(q)
+    p_hat = arm.precise("p", q)
+    Jq = arm.precise("J", q)  # to the last digit: a folded elbow cancels l1 sin q1 + l2 sin(q1 + q2)
     signs = np.array(list(itertools.product((1, -1), repeat=n)), dtype=float)
     dq = signs * r
     dp = dq @ Jq.T
-    dp_nl = arm.dp(np.broadcast_to(q, dq.shape), dq)
+    if n <= MAX_PRECISE_JOINTS:
+        dp_nl = np.array([arm.precise("dp", q, d) for d in dq])
+    else:  # 2^n corners: in floating point, from the cancellation-free increment
+        dp_nl = arm.dp(np.broadcast_to(q, dq.shape), dq)
     norms = np.linalg.norm(dp, axis=1)
     norms_nl = np.linalg.norm(dp_nl, axis=1)
     corners = tuple(

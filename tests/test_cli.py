@@ -223,6 +223,18 @@ def test_integer_options_take_pythons_spellings_of_an_integer(capsys, where, rea
     assert read(json.loads(out)) == expected
 
 
+def test_ex1_a_folded_elbow_entered_in_degrees_is_exact(capsys):
+    # 180 deg is pi rounded: the first column of J, exactly 0 at a folded elbow of equal links, kept 1e-16 of it,
+    # which the one pulse a turn of the first encoder multiplies by 2 pi
+    _, out, _ = run_exit(capsys, "solve", "ex1", "--l1", "1", "--l2", "1", "--pulses", "1", "9007199254740992",
+                           "--theta-deg", "0", "180", "--quadrature", "1", "--json")  # fmt: skip
+    d = json.loads(out)
+    mpmath.mp.dps = 40
+    exact = 2 * mpmath.pi / 2**53 * 1e3  # J = [[0, 0], [0, -1]] exactly: |J dq| = dq2, in mm
+    assert d["max_norm_mm"] == pytest.approx(float(exact), rel=EXACT_REL, abs=0)
+    assert d["p_hat"] == [0.0, 0.0] and d["relative_det_J"] == 0.0  # the end effector at the base, singular
+
+
 def test_corner_rows_show_tiny_errors_in_the_same_notation(capsys):
     # arms of 1e-100 m: every corner's |J dtheta| in mm, against the 2R Jacobian written out here
     _, out, _ = run_exit(capsys, "solve", "ex1", "--l1", "1e-100", "--l2", "1e-100")

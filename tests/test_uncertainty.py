@@ -1,6 +1,7 @@
 """Encoder resolution and the worst-case Cartesian error."""
 
 import itertools
+import math
 
 import numpy as np
 import pytest
@@ -9,6 +10,7 @@ from hypothesis import strategies as st
 
 from robotics_i._validate import InvalidParameterError
 from robotics_i.kinematics import anthropomorphic_arm, planar_2r_arm
+from robotics_i.tolerances import EXACT_REL
 from robotics_i.uncertainty import encoder_resolution, image_polygon, worst_case_error
 
 angle = st.floats(-np.pi, np.pi)
@@ -97,6 +99,49 @@ def test_nonlinear_displacement_keeps_full_precision_for_fine_encoders(pulses):
         dx = l1 * (mpmath.cos(q1 + d1) - mpmath.cos(q1)) + l2 * (mpmath.cos(q1 + q2 + d1 + d2) - mpmath.cos(q1 + q2))
         dy = l1 * (mpmath.sin(q1 + d1) - mpmath.sin(q1)) + l2 * (mpmath.sin(q1 + q2 + d1 + d2) - mpmath.sin(q1 + q2))
         assert c.dp_nonlinear == pytest.approx([float(dx), float(dy)], rel=1e-12, abs=1e-30)
+
+
+def exact_2r(length, theta_deg, pulses, dps=60):
+    """The worst case of the planar 2R arm, linear and nonlinear, at angles given in degrees, in 60 digits."""
+    import mpmath
+
+    mpmath.mp.dps = dps
+    l1 = l2 = mpmath.mpf(length)
+    t1, t2 = (mpmath.mpf(x) * mpmath.pi / 180 for x in theta_deg)
+    r = [2 * mpmath.pi / n for n in pulses]
+
+    def f(a, b):
+        return [l1 * mpmath.cos(a) + l2 * mpmath.cos(a + b), l1 * mpmath.sin(a) + l2 * mpmath.sin(a + b)]
+
+    J = [[-l1 * mpmath.sin(t1) - l2 * mpmath.sin(t1 + t2), -l2 * mpmath.sin(t1 + t2)],
+         [l1 * mpmath.cos(t1) + l2 * mpmath.cos(t1 + t2), l2 * mpmath.cos(t1 + t2)]]  # fmt: skip
+    lin, nonlin = [], []
+    for s in itertools.product((1, -1), repeat=2):
+        d = [s[0] * r[0], s[1] * r[1]]
+        lin.append(mpmath.hypot(J[0][0] * d[0] + J[0][1] * d[1], J[1][0] * d[0] + J[1][1] * d[1]))
+        moved, here = f(t1 + d[0], t2 + d[1]), f(t1, t2)
+        nonlin.append(mpmath.hypot(moved[0] - here[0], moved[1] - here[1]))
+    return float(max(lin)), float(max(nonlin))
+
+
+FOLDED = [  # (length, theta in deg, pulses): the elbow folded back on equal links, where J's first column vanishes
+    (1.0, (0, 180), (1, 2**53)),  # a first encoder of one pulse a turn: that column is multiplied by 2 pi
+    (1.0, (90, 180), (4, 2**40)),
+    (0.5, (45, -180), (1, 2**53)),
+    (2.0, (-30, 180), (2, 2**30)),
+    (1.0, (0, 90), (1, 2**53)),  # not folded: the quarter turns are exact too
+]
+
+
+@pytest.mark.parametrize(
+    "to_rad", [np.radians, lambda x: [math.radians(a) for a in x], lambda x: np.array(x) * np.pi / 180]
+)
+@pytest.mark.parametrize("length, theta_deg, pulses", FOLDED)
+def test_a_folded_elbow_of_equal_links_is_exact(length, theta_deg, pulses, to_rad):
+    res = worst_case_error(planar_2r_arm(length, length), to_rad(theta_deg), encoder_resolution(pulses))
+    lin, nonlin = exact_2r(length, theta_deg, pulses)
+    assert res.max_norm == pytest.approx(lin, rel=EXACT_REL, abs=0)  # was 49 % high at (0, 180)
+    assert res.max_norm_nonlinear == pytest.approx(nonlin, rel=EXACT_REL, abs=0)
 
 
 @pytest.mark.parametrize(
