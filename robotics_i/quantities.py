@@ -144,12 +144,12 @@ class Quantity:
 
 
 def html_math(text: str) -> str:
-    """``$...$`` math of a label written for MathJax inside HTML: ``\\(...\\)``.
+    r"""``$...$`` math of a label written for MathJax inside HTML: ``\(...\)``.
 
     Examples
     --------
-    >>> html_math("smallest $k_x$")
-    'smallest \\(k_x\\)'
+    >>> print(html_math("smallest $k_x$"))
+    smallest \(k_x\)
     """
     import re
 
