@@ -73,10 +73,10 @@ QUARTER_TURN_ULP: int = 2
 ROTATION_TOL: float = 1e-9
 
 #: Two candidate answers whose lengths (or angles) differ by at most this fraction are a tie; a point is on
-#: a boundary when its distance from it is at most this fraction of the workspace's outer radius.  Whether a
-#: chord of the RP workspace fits is decided on angles, relative to them (``w <= 2 arccos(r / R)`` within this
-#: fraction): a chord admitted within the tie enters the inner disk by at most about twice this fraction of
-#: the ring's thickness ``R - r``, however thin the ring.
+#: a boundary when its distance from it is at most this fraction of the workspace's outer radius; a chord of
+#: the RP workspace touches the inner circle when its clearance from it is at most this fraction of the
+#: ring's thickness ``R - r`` (whether it fits is decided exactly), and a sector this close to half a turn
+#: wide is half a turn (its outer chord a diameter through the base).
 TIE_REL: float = 1e-9
 
 # --------------------------------------------------------------------------- timing

@@ -33,13 +33,14 @@ The computation is done in a frame turned so that the sector is symmetric about 
 back: the length and everything the timing uses depend only on the radii and the width, so turning or
 mirroring the joint range changes them by rounding at most.
 
-Which candidates fit is decided on angles: the outer chord clears the inner disk iff ``w <= 2 beta``, the
-diagonal iff ``w <= beta``, with ``beta = atan2(sqrt((R - r)(R + r)), r)`` (``arccos(r / R)`` without the
-cancellation of ``1 - r / R`` in a thin ring), each within the relative tie
-:data:`~robotics_i.tolerances.TIE_REL`; a chord admitted within the tie enters the inner disk by at most
-about ``2 TIE_REL (R - r)``, a fraction of the ring's thickness, however thin the ring.  Within the tie of
-``w = 2 beta`` the outer chord *is* the tangent chord: it is reported with the corners as its ends and the
-tangent line (at distance ``r`` from the base) as its path.
+Which candidates fit is decided exactly, from clearances written without cancellation however thin the
+ring: the outer chord passes the base at ``R cos(w/2) = r + (R - r) - 2 R sin^2(w/4)``, the diagonal
+reaches ``R cos w = r + (R - r) - 2 R sin^2(w/2)`` (``R - r`` exact for nearby radii), and
+``beta = atan2(sqrt((R - r)(R + r)), r)`` is ``arccos(r / R)`` without the cancellation of ``1 - r / R``.
+So no segment leaves the ring, and the path timed is the segment reported.  At ``w = 2 beta`` exactly the
+outer chord and the tangent chord are one segment (the exam's), reported as corner to corner.  A sector
+``pi`` wide (within :data:`~robotics_i.tolerances.TIE_REL`) holds the tangent chord: its outer chord would be
+a diameter through the base.
 """
 
 from __future__ import annotations
@@ -295,15 +296,17 @@ def longest_segment(ws: AnnularSector) -> Segment:
     gap = R - r  # the ring's thickness: exact when r >= R / 2 (Sterbenz), never from 1 - r / R
     xe = math.sqrt(gap) * math.sqrt(R + r)  # sqrt(R^2 - r^2), half the tangent chord, no cancellation
     beta = math.atan2(xe, r)  # arccos(r / R), accurate however thin the ring (and pi / 2 for r = 0)
-    # Which candidates fit is decided on angles, relative to them (TIE_REL): the outer chord clears the inner
-    # disk iff w <= 2 beta, the outer-to-inner diagonal iff w <= beta, the tangent chord fits iff w >= 2 beta.
-    # A chord admitted within the tie enters the inner disk by at most about 2 TIE_REL (R - r): the slack
-    # scales with the thickness of the ring, not with its radius.
-    tangent_fits = w >= 2 * beta * (1 - TIE_REL)
-    # at a width of pi (within the tie) the outer chord is a diameter through the base, the tangent chord of
-    # r = 0: the tangent family holds it (the chord of a width rounded below pi would pass the base by 1e-16 R)
-    chord_fits = not ws.full_turn and w <= 2 * beta * (1 + TIE_REL) and w < math.pi * (1 - TIE_REL)
-    diagonal_fits = not ws.full_turn and r > 0 and w <= beta * (1 + TIE_REL)
+    # Which candidates fit is decided exactly, on clearances from the inner disk written without
+    # cancellation: the outer chord passes at R cos(w/2) = r + clear from the base, the diagonal reaches
+    # R cos w = r + clear_d at its inner end.  A width of pi (within TIE_REL) makes the outer chord a diameter
+    # through the base (the tangent chord of r = 0; the chord of a width rounded below pi would pass the base
+    # at 6e-17 R): the tangent family holds it.
+    clear = gap - 2 * R * math.sin(0.5 * half) ** 2
+    clear_d = gap - 2 * R * math.sin(half) ** 2
+    half_turn = w >= math.pi * (1 - TIE_REL)
+    chord_fits = not ws.full_turn and not half_turn and clear >= 0.0
+    tangent_fits = ws.full_turn or half_turn or clear <= 0.0  # w >= 2 beta
+    diagonal_fits = not ws.full_turn and r > 0 and clear_d >= 0.0  # w <= beta
     # candidates in the centred frame (the sector spans [-w/2, w/2]): (length, family, end A, end B),
     # each end (radius, angle, name); ties go to the first (corner to corner)
     cands: list[tuple[float, str, tuple[float, float, str], tuple[float, float, str]]] = []
@@ -322,22 +325,23 @@ def longest_segment(ws: AnnularSector) -> Segment:
     length, family, e1, e2 = next(c for c in cands if c[0] >= best * (1 - TIE_REL))
     (rA, fA, nA), (rB, fB, nB) = sorted((e1, e2), key=lambda e: -math.inf if e[2] == "apex" else e[1])
     outer_chord = (nA, nB) == ("outer phi_min", "outer phi_max")
-    touch_foot = family == "tangent chord" or (outer_chord and tangent_fits)
-    if touch_foot:  # exact: distance r_min, the foot at the middle of the range (the tangent chord, or the
-        # outer chord within the tie of w = 2 beta, which is that chord)
+    if family == "tangent chord":  # exact: distance r_min, the foot at the middle of the range
         line = PolarLine(r, ws.phi_mid, 1, -xe, xe)
-    elif outer_chord:  # at distance R cos(w/2) = r + (R - r) - 2 R sin^2(w/4) >= r from the base
-        h = r + max(gap - 2 * R * math.sin(0.5 * half) ** 2, 0.0)
-        line = PolarLine(h, ws.phi_mid, 1, -R * math.sin(half), R * math.sin(half))
+    elif outer_chord:  # at distance R cos(w/2) = r + clear >= r from the base, the foot mid-way
+        line = PolarLine(r + clear, ws.phi_mid, 1, -R * math.sin(half), R * math.sin(half))
     elif rA == 0.0 or rB == 0.0:  # a radial edge from the apex
         line = PolarLine(0.0, ws.phi_mid + fB - 0.5 * math.pi, 1, 0.0, R)
     else:  # a radial edge or the diagonal: the sweep is at most beta < pi
         line = polar_line(rA, ws.phi_mid + fA, rB, ws.phi_mid + fB)
     polar = ((rA, ws.phi_mid + fA), (rB, ws.phi_mid + fB))
     A, B = (np.array([ri * math.cos(fi), ri * math.sin(fi)]) for ri, fi in polar)
-    # the diagonal touches the inner circle only when it is tangent there (w = beta, within the tie)
-    on_inner = touch_foot or (
-        r > 0 and line.x_A <= 0.0 <= line.x_B and abs(line.h - r) <= TIE_REL * gap and diagonal_fits
-    )
+    # touching the inner circle, at the foot of the perpendicular from the base: the tangent chord, the outer
+    # chord within the tie of w = 2 beta (a clearance of at most TIE_REL of the thickness), the diagonal
+    # within the tie of w = beta (at its inner end)
+    diagonal = (nA, nB) == ("outer phi_min", "inner phi_max")
+    if r > 0 and (family == "tangent chord" or (outer_chord and clear <= TIE_REL * gap)):
+        on_inner = True
+    else:
+        on_inner = diagonal and clear_d <= TIE_REL * gap and line.x_A <= 0.0 <= line.x_B
     touch = line.point(0.0) if on_inner else None
     return Segment(A, B, float(length), family, touch, polar, line, (nA, nB))

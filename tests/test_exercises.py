@@ -154,6 +154,23 @@ def test_ex2_thin_rings_and_half_turns_are_timed_on_the_tangent_chord(r, R, w_de
         assert res.timing.T == pytest.approx(float(exact), rel=EXACT_REL, abs=0)
 
 
+@pytest.mark.parametrize("r_min", [0.9238795324188988, 0.9238795326036747])  # cos(22.5 deg) (1 -+ 1e-10)
+def test_ex2_the_path_timed_is_the_segment_reported(r_min):
+    # within 1e-9 of the width at which the outer chord touches the inner circle: whichever chord is reported,
+    # the minimum time is that of the line through its ends (a slow prismatic joint makes T feel the offset)
+    V1, V2 = 1000 * DEG, 0.01
+    res = solved2(Ex2Data((0.0, 45 * DEG), (r_min, 1.0), (V1, V2)))
+    mpmath.mp.dps = 50
+    A, B = ([mpmath.mpf(float(x)) for x in P] for P in (res.segment.A, res.segment.B))
+    d = [b - a for a, b in zip(A, B, strict=True)]
+    L = mpmath.hypot(*d)
+    h = abs(A[0] * B[1] - A[1] * B[0]) / L  # the line's distance from the base
+    x_A = (A[0] * d[0] + A[1] * d[1]) / L  # the ends' offsets from the foot of the perpendicular
+    assert res.timing.T == pytest.approx(exact_time(h, x_A, x_A + L, V1, V2), rel=1e-12, abs=0)
+    # and the reported segment stays out of the hole
+    assert h >= r_min * (1 - 4 * np.finfo(float).eps)
+
+
 # --------------------------------------------------------------------------- exercise 3
 
 
