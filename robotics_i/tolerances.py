@@ -23,6 +23,7 @@ __all__ = [
     "MAX_PULSES",
     "MAX_STIFFNESS",
     "MOTION_REL",
+    "QUARTER_TURN_ULP",
     "REST_REL",
     "ROTATION_TOL",
     "SHARE_TOL",
@@ -62,11 +63,20 @@ ANGLE_SNAP_TOL: float = 1e-12
 #: ``cos(pi/2) = 6e-17``; a deliberate 1e-12 is kept).
 ENTRY_SNAP_TOL: float = 1e-15
 
+#: A joint angle (rad) within this many units in the last place of a multiple of pi/2 is taken as that
+#: multiple where the kinematics are evaluated to the last digit (exercise 1): 90 or 180 deg converted to
+#: radians is that multiple rounded (``sin(pi rounded) = 1.2e-16``, not 0), and any conversion
+#: (``x * pi / 180``, ``math.radians``, ``numpy.radians``) lands within one unit of it.  Relative to the angle.
+QUARTER_TURN_ULP: int = 2
+
 #: Largest ``|R^T R - I|`` entry accepted for the rotation part of an arm's ``base`` and ``tool``.
 ROTATION_TOL: float = 1e-9
 
 #: Two candidate answers whose lengths (or angles) differ by at most this fraction are a tie; a point is on
-#: a boundary when its distance from it is at most this fraction of the workspace's outer radius.
+#: a boundary when its distance from it is at most this fraction of the workspace's outer radius; a chord of
+#: the RP workspace touches the inner circle when its clearance from it is at most this fraction of the
+#: ring's thickness ``R - r`` (whether it fits is decided exactly), and a sector this close to half a turn
+#: wide is half a turn (its outer chord a diameter through the base).
 TIE_REL: float = 1e-9
 
 # --------------------------------------------------------------------------- timing

@@ -1,16 +1,23 @@
 """The command line contract: solve ex1|ex2|ex3 (text and --json), check, and bad input."""
 
 import json
+import math
+import re
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
+import mpmath
 import numpy as np
 import pytest
 
 from robotics_i import check as check_module
 from robotics_i.cli import main
 from robotics_i.exam import STATED
+from robotics_i.tolerances import EXACT_REL
+
+DEG = math.pi / 180
 
 
 def run(capsys, *argv):
@@ -151,6 +158,18 @@ def test_bad_input_is_one_line_naming_the_option_exit_2(capsys, argv, option):
     assert len(err.strip().splitlines()) == 1 and option in err and "Traceback" not in err
 
 
+@pytest.mark.parametrize("argv, option", [
+    (["--A", "1e160", "0", "0"], "--A"), (["--B", "1e200", "0", "0"], "--B"), (["--A", "1e300", "-2", "0.5"], "--A"),
+    (["--B", "-1e308", "0", "0"], "--B"),
+])  # fmt: skip
+def test_a_point_far_outside_the_workspace_is_refused_as_such(capsys, argv, option):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # squaring 1e160 m would overflow
+        code, out, err = run_exit(capsys, "solve", "ex3", *argv, "--json")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1
+    assert f"argument {option}: outside the workspace" in err
+
+
 SPELLINGS = ["-6e1", "-6E+1", "-60.0", "-.6e2", "-6_0", " -60 ", "-0060", "-6e1\n"]
 
 
@@ -174,6 +193,73 @@ def test_numeric_options_take_any_spelling(capsys, argv):
     json.loads(out)
 
 
+INTEGER_OPTIONS = [  # (argv before the value, the JSON that shows the integer read)
+    (["solve", "ex1", "--pulses", "4096"], lambda d: round(2 * math.pi / d["dtheta"][0])),
+    (["solve", "ex1", "--quadrature"], lambda d: round(2 * math.pi / 8192 / d["dtheta"][0])),
+    (["variant", "ex1", "--seed"], lambda d: d["seed"]),
+]
+
+
+@pytest.mark.parametrize("where, read", INTEGER_OPTIONS, ids=["pulses", "quadrature", "seed"])
+@pytest.mark.parametrize("spelling", ["1__0", "_1", "1_", "4_", "_4", "0x4", "4.5", "4e-1", "4 4", "4j", "", "1_e1"])
+def test_integer_options_refuse_what_python_refuses(capsys, where, read, spelling):
+    with pytest.raises(ValueError):
+        int(spelling)  # the oracle: not an integer literal in Python's grammar...
+    if spelling not in ("4.5", "4e-1"):
+        with pytest.raises(ValueError):
+            float(spelling)  # ...nor a float spelling (4.5 and 4e-1 are, of values that are not integers)
+    argv = [*where[:3], spelling, *where[3:]] if where[0] == "solve" and where[2] == "--pulses" else [*where, spelling]
+    code, out, err = run_exit(capsys, *argv, "--json")
+    assert code == 2 and out == "" and len(err.strip().splitlines()) == 1 and where[2] in err
+
+
+@pytest.mark.parametrize("where, read", INTEGER_OPTIONS, ids=["pulses", "quadrature", "seed"])
+@pytest.mark.parametrize("spelling", ["4", "0_4", " 4 ", "+4", "4.0", "4e0", "0.4e1", "4_0e-1"])
+def test_integer_options_take_pythons_spellings_of_an_integer(capsys, where, read, spelling):
+    expected = int(float(spelling))  # the oracle: Python's reading of the spelling
+    argv = [*where[:3], spelling, *where[3:]] if where[0] == "solve" and where[2] == "--pulses" else [*where, spelling]
+    code, out, err = run_exit(capsys, *argv, "--json")
+    assert code == 0, err
+    assert read(json.loads(out)) == expected
+
+
+def test_ex1_a_folded_elbow_entered_in_degrees_is_exact(capsys):
+    # 180 deg is pi rounded: the first column of J, exactly 0 at a folded elbow of equal links, kept 1e-16 of it,
+    # which the one pulse a turn of the first encoder multiplies by 2 pi
+    _, out, _ = run_exit(capsys, "solve", "ex1", "--l1", "1", "--l2", "1", "--pulses", "1", "9007199254740992",
+                           "--theta-deg", "0", "180", "--quadrature", "1", "--json")  # fmt: skip
+    d = json.loads(out)
+    mpmath.mp.dps = 40
+    exact = 2 * mpmath.pi / 2**53 * 1e3  # J = [[0, 0], [0, -1]] exactly: |J dq| = dq2, in mm
+    assert d["max_norm_mm"] == pytest.approx(float(exact), rel=EXACT_REL, abs=0)
+    assert d["p_hat"] == [0.0, 0.0] and d["relative_det_J"] == 0.0  # the end effector at the base, singular
+
+
+def test_corner_rows_show_tiny_errors_in_the_same_notation(capsys):
+    # arms of 1e-100 m: every corner's |J dtheta| in mm, against the 2R Jacobian written out here
+    _, out, _ = run_exit(capsys, "solve", "ex1", "--l1", "1e-100", "--l2", "1e-100")
+    l1 = l2 = 1e-100
+    q1, q2 = math.radians(45), math.radians(-60)
+    J = np.array([[-l1 * math.sin(q1) - l2 * math.sin(q1 + q2), -l2 * math.sin(q1 + q2)],
+                  [l1 * math.cos(q1) + l2 * math.cos(q1 + q2), l2 * math.cos(q1 + q2)]])  # fmt: skip
+    shown = [float(x) for x in re.findall(r"\|\.\| = (\S+) mm", out)]
+    want = [np.linalg.norm(J @ (np.array(sg) * [2 * math.pi / 8192, 2 * math.pi / 4096])) * 1e3
+            for sg in ((1, 1), (1, -1), (-1, 1), (-1, -1))]  # fmt: skip
+    assert shown == pytest.approx(want, rel=1e-4, abs=0)  # 5 significant digits shown
+
+
+@pytest.mark.parametrize("argv, key, want", [
+    (["solve", "ex1", "--theta-deg=-6e1", "10"], "q_hat", [-60 * DEG, 10 * DEG]),
+    (["solve", "ex1", "--pulses=4096", "8192"], "dtheta", [2 * math.pi / 4096, 2 * math.pi / 8192]),
+    (["solve", "ex2", "--q1-range-deg=-60", "60"], "A", [0.5, -math.sqrt(3) / 2]),
+    (["solve", "ex3", "--A=0", "-2", "0.5"], "T", math.sqrt(5) / 0.5 + 0.5 / 5.0),
+])  # fmt: skip
+def test_a_multi_value_option_may_join_its_first_value_with_an_equals_sign(capsys, argv, key, want):
+    code, out, err = run_exit(capsys, *argv, "--json")
+    assert code == 0, err
+    assert json.loads(out)[key] == pytest.approx(want, rel=EXACT_REL)
+
+
 def test_huge_angles_are_reduced_exactly(capsys):
     _, ref, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "10", "130", "--json")
     _, far, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", "3600000000000010", "3600000000000130", "--json")
@@ -181,8 +267,32 @@ def test_huge_angles_are_reduced_exactly(capsys):
     assert b["T"] == pytest.approx(a["T"], rel=1e-12) and b["A"] == pytest.approx(a["A"], abs=1e-12)
 
 
+@pytest.mark.parametrize("lo, hi", [(-190, -70), (720, 840), (-370, -250), (10, 130)])
+def test_ex2_joint_values_are_reported_in_the_range_given(capsys, lo, hi):
+    # the range is reduced to one turn to be solved; the answers must come back in the user's own turns
+    _, out, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", str(lo), str(hi), "--json")
+    d = json.loads(out)
+    mpmath.mp.dps = 30
+    rad = [float(mpmath.mpf(x) * mpmath.pi / 180) for x in (lo, (lo + hi) / 2, hi)]  # the exam's shape: E mid-way
+    assert [d["q_A"][0], d["q_E"][0], d["q_B"][0]] == pytest.approx(rad, rel=EXACT_REL)
+    _, text, _ = run_exit(capsys, "solve", "ex2", "--q1-range-deg", str(lo), str(hi))
+    assert f"q_A                                  ({lo:.4f} deg" in text and f"({hi:.4f} deg" in text
+
+
+def test_v1_out_of_range_is_reported_in_degrees_per_second(capsys):
+    code, _, err = run_exit(capsys, "solve", "ex2", "--v1-deg-s", "1e-100")
+    assert code == 2 and "--v1-deg-s" in err and "deg/s" in err and "got 1e-100" in err
+    lo, hi = (float(x) for x in re.search(r"\[(\S+), (\S+)\] deg/s", err).groups())
+    # the range shown is the one applied: its ends are accepted, a little beyond them is refused
+    for v, ok in ((lo, True), (hi, True), (lo * (1 - 1e-5), False), (hi * (1 + 1e-5), False)):
+        code, _, err = run_exit(capsys, "solve", "ex2", "--v1-deg-s", repr(v), "--json")
+        assert (code == 0) == ok, (v, err)
+    assert lo == pytest.approx(1e-100 / DEG, rel=1e-5) and hi == pytest.approx(1e100 / DEG, rel=1e-5)
+
+
 @pytest.mark.parametrize("argv", [
     ["solve", "ex2", "--q1-range-deg", "0", "200", "--q2-range", "1e-13", "1"],
+    ["solve", "ex2", "--q1-range-deg", "0", "180", "--q2-range", "1e-20", "1"],
     ["solve", "ex2", "--q1-range-deg", "0", "360", "--q2-range", "1e-100", "1e100"],
     ["solve", "ex2", "--v1-deg-s", "1e-90", "--v2", "1e90"],
     ["solve", "ex1", "--pulses", "9007199254740992", "1"],

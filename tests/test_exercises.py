@@ -5,17 +5,21 @@ the data changes the answers exactly as it must; every call has a time budget, s
 """
 
 import math
+import warnings
 
+import mpmath
 import numpy as np
 import pytest
 from conftest import budget
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from test_timing import exact_time
 
 from robotics_i._validate import InvalidParameterError
 from robotics_i.exam import EX1, EX3, Ex1Data, Ex2Data, Ex3Data
 from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
 from robotics_i.kinematics import SingularConfigurationError, anthropomorphic_arm, anthropomorphic_inverse
+from robotics_i.tolerances import EXACT_REL
 
 DEG = math.pi / 180
 
@@ -131,6 +135,42 @@ def test_ex2_wide_sector_with_a_tiny_inner_radius(r_min):
     assert res.limiting_joints == (0, 1)
 
 
+@pytest.mark.parametrize("r, R, w_deg", [
+    (0.999999999999, 1.0, 0.0046),  # a thin ring, wide enough for the tangent chord only
+    (2.9999999999999996, 3.0, 360.0),  # the thinnest ring of floats
+    (0.996194698191365, 1.0, 10.0),  # just wide enough for the tangent chord
+    (1e-20, 1.0, 180.0),  # half a turn about a tiny hole (was refused, naming an internal "phi_B")
+])  # fmt: skip
+def test_ex2_thin_rings_and_half_turns_are_timed_on_the_tangent_chord(r, R, w_deg):
+    V1, V2 = 40 * DEG, 1.5
+    res = solved2(Ex2Data((0.0, 2 * math.pi if w_deg == 360 else w_deg * DEG), (r, R), (V1, V2)))
+    mpmath.mp.dps = 50
+    xe = mpmath.sqrt((mpmath.mpf(R) - r) * (mpmath.mpf(R) + r))  # the tangent chord's half length
+    assert res.segment.family == "tangent chord"
+    assert res.segment.length == pytest.approx(float(2 * xe), rel=EXACT_REL, abs=0)
+    assert res.timing.T == pytest.approx(exact_time(r, -xe, xe, V1, V2), rel=EXACT_REL, abs=0)
+    if r > 0.5:  # joint 1 limits all along: T = 2 arccos(r/R) / V1
+        exact = 2 * mpmath.acos(mpmath.mpf(r) / R) / V1
+        assert res.timing.T == pytest.approx(float(exact), rel=EXACT_REL, abs=0)
+
+
+@pytest.mark.parametrize("r_min", [0.9238795324188988, 0.9238795326036747])  # cos(22.5 deg) (1 -+ 1e-10)
+def test_ex2_the_path_timed_is_the_segment_reported(r_min):
+    # within 1e-9 of the width at which the outer chord touches the inner circle: whichever chord is reported,
+    # the minimum time is that of the line through its ends (a slow prismatic joint makes T feel the offset)
+    V1, V2 = 1000 * DEG, 0.01
+    res = solved2(Ex2Data((0.0, 45 * DEG), (r_min, 1.0), (V1, V2)))
+    mpmath.mp.dps = 50
+    A, B = ([mpmath.mpf(float(x)) for x in P] for P in (res.segment.A, res.segment.B))
+    d = [b - a for a, b in zip(A, B, strict=True)]
+    L = mpmath.hypot(*d)
+    h = abs(A[0] * B[1] - A[1] * B[0]) / L  # the line's distance from the base
+    x_A = (A[0] * d[0] + A[1] * d[1]) / L  # the ends' offsets from the foot of the perpendicular
+    assert res.timing.T == pytest.approx(exact_time(h, x_A, x_A + L, V1, V2), rel=1e-12, abs=0)
+    # and the reported segment stays out of the hole
+    assert h >= r_min * (1 - 4 * np.finfo(float).eps)
+
+
 # --------------------------------------------------------------------------- exercise 3
 
 
@@ -215,6 +255,33 @@ def test_ex3_turning_the_task_about_z0_changes_no_answer(data, turn):
     assert np.allclose(b.e0, Rz @ a.e0, atol=1e-12)
 
 
+@pytest.mark.parametrize("c", [10.0**-99.6, 1e-90, 1e-81, 1e77, 1e80, 10.0**99.3])
+def test_ex3_an_arm_at_the_ends_of_the_domain_answers_as_the_exams(c):
+    # every length (and speed, acceleration) times c: the same times, gains and verdicts, with no warning
+    scaled = {"a2": EX3.a2 * c, "a3": EX3.a3 * c, "A": tuple(np.array(EX3.A) * c), "B": tuple(np.array(EX3.B) * c),
+              "v_max": EX3.v_max * c, "a_max": EX3.a_max * c}  # fmt: skip
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an overflow or underflow in numpy is an error here
+        res = solve_ex3(Ex3Data(**{**EX3.__dict__, **scaled}), n_samples=301)
+    mpmath.mp.dps = 30
+    L = mpmath.sqrt(sum((mpmath.mpf(b) - a) ** 2 for a, b in zip(EX3.A, EX3.B, strict=True)))  # unscaled: 1 m, 0.5 m/s
+    T = L / mpmath.mpf(EX3.v_max) + mpmath.mpf(EX3.v_max) / EX3.a_max  # trapezoidal (L > v^2 / a)
+    k = -mpmath.log(mpmath.mpf(EX3.fraction)) / (mpmath.mpf(EX3.deadline_fraction_of_T) * T)
+    assert res.traj.profile.T == pytest.approx(float(T), rel=EXACT_REL, abs=0)
+    assert res.k_min[0] is None and res.k_min[2] is None
+    assert res.k_min[1] == pytest.approx(float(k), rel=EXACT_REL, abs=0)
+    assert res.e_ratio_at_deadline == pytest.approx(EX3.fraction, rel=EXACT_REL, abs=0)  # exp(-k t_d) = fraction
+    assert res.joints_move == (True, True, True) and res.joints_at_rest_at_start == (True, False, False)
+
+
+@pytest.mark.parametrize("fraction", [1e-100, 1e-200, 1e-300])
+def test_ex3_a_tiny_required_fraction_is_reported_not_rounded_to_zero(fraction):
+    # |e(t_d)| / |e(0)| = exp(-k t_d) = fraction exactly on every axis (equal gains): norms of 1e-201 m survive
+    res = solve_ex3(Ex3Data(fraction=fraction), n_samples=101)
+    assert res.e_ratio_at_deadline == pytest.approx(fraction, rel=EXACT_REL, abs=0)
+    assert res.e_ratio_after_deadline == pytest.approx(fraction, rel=EXACT_REL, abs=0) and res.meets_requirement
+
+
 def test_ex3_a_slow_motion_answers_as_the_exams():
     for c in (1e-6, 1.0, 1e6):
         res = solve_ex3(Ex3Data(v_max=EX3.v_max * c, a_max=EX3.a_max * c * c), n_samples=301)
@@ -230,6 +297,89 @@ def test_ex3_a_start_next_to_the_stretched_arm_is_regular_and_answered():
     assert res.regularity.motion_sin_q3 == pytest.approx(1e-7, rel=0.1)
     assert solve_ex3(data, n_samples=301, simulated=True).regularity.motion_sin_q3 == pytest.approx(1e-7, rel=1e-6)
     assert res.joints_at_rest_at_start == (True, False, False) and all(res.joints_move)
+
+
+def closed_form_reach(data, times):
+    """``|p(t) - shoulder|^2`` along the exact closed-loop motion ``p(t) = p_d(t) - exp(-k t) e(0)`` (the same
+    smallest gain ``k`` on every axis), in 40-digit arithmetic from the data alone: ``e(0) = A - f(theta0)``,
+    the gain and the trapezoid recomputed here."""
+    mpmath.mp.dps = 40
+    a2, a3 = mpmath.mpf(data.a2), mpmath.mpf(data.a3)
+    q1, q2, q3 = (mpmath.mpf(x) for x in data.theta0)
+    rho = a2 * mpmath.cos(q2) + a3 * mpmath.cos(q2 + q3)
+    p0 = [rho * mpmath.cos(q1), rho * mpmath.sin(q1), a2 * mpmath.sin(q2) + a3 * mpmath.sin(q2 + q3)]
+    A, B = [mpmath.mpf(x) for x in data.A], [mpmath.mpf(x) for x in data.B]
+    L = mpmath.sqrt(sum((b - a) ** 2 for a, b in zip(A, B, strict=True)))
+    vm, am = mpmath.mpf(data.v_max), mpmath.mpf(data.a_max)
+    T, Ts = L / vm + vm / am, vm / am  # trapezoidal (the data below have L > v^2 / a)
+    k = -mpmath.log(data.fraction) / (mpmath.mpf(data.deadline_fraction_of_T) * T)
+    out = []
+    for t in (mpmath.mpf(x) for x in times):
+        s = am * t * t / 2 if t < Ts else vm * (t - Ts / 2) if t < T - Ts else L - am * (T - t) ** 2 / 2
+        p = [a + (b - a) / L * s - (a - c) * mpmath.exp(-k * t) for a, b, c in zip(A, B, p0, strict=True)]
+        out.append(sum(x * x for x in p))
+    return out
+
+
+def closed_form_sin_q3(data, times):
+    """``|sin q3|`` along that motion: ``sqrt((outer^2 - r^2)(r^2 - inner^2)) / (2 a2 a3)``."""
+    a2, a3 = mpmath.mpf(data.a2), mpmath.mpf(data.a3)
+    return [mpmath.sqrt(((a2 + a3) ** 2 - r2) * (r2 - (a2 - a3) ** 2)) / (2 * a2 * a3)
+            for r2 in closed_form_reach(data, times)]  # fmt: skip
+
+
+@pytest.mark.parametrize("q3_deg", [1e-6, 1e-7])
+def test_ex3_a_start_a_micro_degree_from_stretched_is_regular_and_its_margin_exact(q3_deg):
+    # sin q3 = 1.7e-8 (1.7e-9): 17 (1.7) times the singular tolerance; |p - shoulder| keeps 1e-16 of 2.5 m, too
+    # few digits to tell it from stretched, so the margin must come from the joint angle
+    data = Ex3Data(theta0=(-math.pi / 2, 0.0, math.radians(q3_deg)))
+    with budget():
+        res = solve_ex3(data, n_samples=301)
+    times = np.concatenate([[0.0], np.geomspace(1e-12, 1.0, 60) * res.traj.profile.T])
+    exact = closed_form_sin_q3(data, times)
+    assert float(min(exact)) == pytest.approx(math.sin(math.radians(q3_deg)), rel=1e-6)  # at t = 0: moves away
+    assert res.regularity.motion_sin_q3 == pytest.approx(float(min(exact)), rel=1e-6, abs=0)
+    assert res.regularity.relative_margin == pytest.approx(float(min(exact)), rel=1e-6, abs=0)
+    assert res.min_abs_det_J > 0
+
+
+def _deg(*x):
+    return tuple(np.radians(x))
+
+
+SLOW = [  # data whose paths lie within 1e-3 of the arm's size from a singular set: regular, and quick
+    Ex3Data(A=(0.001, 0.0, 1.0), B=(0.001, 0.0, 2.0), theta0=_deg(0.0, 48.53307852102985, 138.59034901637858)),
+    Ex3Data(A=(1e-6, 0.0, 1.0), B=(1e-6, 0.0, 2.0), theta0=_deg(0.0, 48.59032059494603, 138.59037789070027)),
+    Ex3Data(
+        A=(2.499, -0.01, 0.0),
+        B=(2.499, 0.01, 0.0),
+        theta0=_deg(-0.22927360421737114, -1.309849643996155, 3.274838146390997),
+    ),
+]
+
+
+@pytest.mark.parametrize("data", SLOW, ids=["1e-3 m from the axis", "1e-6 m from the axis", "1e-3 m from stretched"])
+def test_ex3_a_motion_that_runs_near_a_singular_set_is_certified_quickly(data):
+    with budget(5.0):  # took 10 to 18 s when every step near a boundary was searched
+        res = solve_ex3(data)
+    # the motion starts on the path (theta0 is its inverse kinematics, to the 1e-14 printed): its closest
+    # approaches are the path's own: the xy projection's distance from the base, and its farther end
+    A, B = np.array(data.A), np.array(data.B)
+    d = (B - A)[:2]
+    foot = A[:2] + (np.clip(-(A[:2] @ d) / (d @ d), 0.0, 1.0) * d if d @ d > 0 else 0.0)
+    assert res.regularity.motion_dist_z0 == pytest.approx(math.hypot(*foot), rel=1e-6)
+    assert res.regularity.motion_reach[1] == pytest.approx(max(math.hypot(*A), math.hypot(*B)), rel=1e-6)
+
+
+def test_ex3_a_motion_into_the_inner_hole_is_refused_quickly():
+    # the error pulls the motion towards the base past the sphere |p| = a2 - a3 while the path is 0.02 m outside
+    th = _deg(-35.53767779197438, -11.672005624890595, 174.0062728237147)
+    data = Ex3Data(A=(0.52, -0.3, 0.0), B=(0.52, 0.3, 0.0), theta0=th, fraction=0.5, deadline_fraction_of_T=0.9)
+    T = 0.6 / 0.5 + 0.5 / 5.0
+    assert closed_form_reach(data, [T / 2])[0] < 0.5**2  # half-way, the exact motion is inside the hole
+    with pytest.raises(SingularConfigurationError) as info, budget(5.0):  # took 6 s
+        solve_ex3(data)
+    assert info.value.parameter == "theta0" and "stretched or folded" in str(info.value)
 
 
 @pytest.mark.parametrize("data, cause", [
