@@ -17,6 +17,7 @@ import pytest
 
 from robotics_i.check import stated_answers
 from robotics_i.notebook import CHECK_MARKER
+from robotics_i.quantities import TABLES
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 CHAPTERS = {"ex1": "ex1_uncertainty.ipynb", "ex2": "ex2_rp_timing.ipynb", "ex3": "ex3_control.ipynb"}
@@ -70,4 +71,5 @@ def test_nbval_fails_when_the_computation_is_broken(tmp_path):
     broken = run_nbval(bad)
     assert broken.returncode == 1, broken.stdout[-2000:]
     assert "Cell outputs differ" in broken.stdout
-    assert "max |dp| (worst case): 0.515472 mm" in broken.stdout  # the drifted value, shown with more digits
+    label = TABLES["ex1"]["max_norm_mm"].label
+    assert f"{label}: 0.515472 mm" in broken.stdout  # the drifted value (2 % more), shown with more digits
