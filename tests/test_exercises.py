@@ -66,6 +66,19 @@ def solved2(data):
         return solve_ex2(data, closed_form=False)
 
 
+@given(data=ex2_data)
+def test_ex2_an_unlimited_prismatic_joint_leaves_joint_1_saturated_on_the_whole_path(data):
+    """With V2 a billion times what joint 2 ever needs, joint 1 limits the speed everywhere: the flag, the
+    limiting joint and the closed form agree, whatever rounding leaves in the sum of the shares."""
+    fast = Ex2Data(data.q1_range, data.q2_range, (data.V[0], data.V[0] * data.q2_range[1] * 1e9))
+    res = solved2(fast)
+    assert res.joint1_saturated_whole_path
+    assert res.limiting_joints == (0,)
+    assert res.timing.saturated_fraction[0] == pytest.approx(1.0, abs=1e-12)
+    exact = solve_ex2(fast)  # the closed form, which applies exactly when joint 1 is saturated everywhere
+    assert exact.timing.T == pytest.approx(res.timing.T, rel=1e-9)
+
+
 @settings(max_examples=80)
 @given(data=ex2_data, turn=st.floats(-20.0, 20.0))
 def test_ex2_turning_the_joint_range_leaves_L_T_and_the_limiting_joint(data, turn):
