@@ -555,7 +555,7 @@ def min_over_time(f: Callable[[NDArray[np.float64]], NDArray[np.float64]], T: fl
 
     So: a value above ``floor`` certifies ``f > floor`` on the whole of ``[0, T]``; a value at or below it
     is attained by ``f`` (or, when the bounds cannot resolve a minimum that grazes the floor within
-    :data:`MAX_SEARCH_POINTS` points, is the lower bound found, at or below the floor).  Either way the
+    ``MAX_SEARCH_POINTS`` points, is the lower bound found, at or below the floor).  Either way the
     value is then refined about the smallest sample (ten rounds of 33 samples, each bracket 16 times
     narrower), so that it is the minimum to about ``1e-12`` of a step wherever ``f`` is smooth.
 

@@ -311,7 +311,7 @@ class Regularity:
         Smallest ``|sin q3|`` (the elbow's distance from stretched or folded).  Along the motion it is
         measured from the margins ``(a2 + a3)^2 - r^2`` and ``r^2 - (a2 - a3)^2``, each written as its value at
         ``theta(0)`` (from the joint angle) plus the motion since, which keeps the digits that
-        ``|p - shoulder|`` loses next to a stretched elbow (:func:`_motion_regularity`).
+        ``|p - shoulder|`` loses next to a stretched elbow (``_motion_regularity``).
     relative_margin : float
         ``min(distance from the axis / arm size, |sin q3|)`` over the path and the motion: how close to
         singular, scale-free (singular at :data:`~robotics_i.tolerances.SINGULAR_REL` or below).

@@ -392,7 +392,7 @@ class Arm:
     def precise(self, what: Literal["p", "J", "dp"], q: ArrayLike, dq: ArrayLike | None = None) -> NDArray[np.float64]:
         """``f(q)``, ``J(q)`` or ``f(q + dq) - f(q)`` at one configuration, to the last digit.
 
-        Evaluated with :data:`PRECISE_DIGITS` significant digits (mpmath) and rounded once, so that no digit
+        Evaluated with ``PRECISE_DIGITS`` (40) significant digits (mpmath) and rounded once, so that no digit
         is lost to cancellation, as in the first column ``-(l1 sin q1 + l2 sin(q1 + q2))`` of the 2R arm's
         Jacobian at a folded elbow.  A revolute joint's value (or increment) within
         :data:`~robotics_i.tolerances.QUARTER_TURN_ULP` units in the last place of a multiple of ``pi / 2``
