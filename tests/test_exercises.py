@@ -11,15 +11,15 @@ import mpmath
 import numpy as np
 import pytest
 from conftest import budget
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 from test_timing import exact_time
 
 from robotics_i._validate import InvalidParameterError
-from robotics_i.exam import EX1, EX3, Ex1Data, Ex2Data, Ex3Data
+from robotics_i.exam import EX1, EX2, EX3, Ex1Data, Ex2Data, Ex3Data
 from robotics_i.exercises import solve_ex1, solve_ex2, solve_ex3
 from robotics_i.kinematics import SingularConfigurationError, anthropomorphic_arm, anthropomorphic_inverse
-from robotics_i.tolerances import EXACT_REL
+from robotics_i.tolerances import EXACT_REL, SHARE_TOL
 
 DEG = math.pi / 180
 
@@ -67,16 +67,37 @@ def solved2(data):
 
 
 @given(data=ex2_data)
-def test_ex2_an_unlimited_prismatic_joint_leaves_joint_1_saturated_on_the_whole_path(data):
-    """With V2 a billion times what joint 2 ever needs, joint 1 limits the speed everywhere: the flag, the
-    limiting joint and the closed form agree, whatever rounding leaves in the sum of the shares."""
-    fast = Ex2Data(data.q1_range, data.q2_range, (data.V[0], data.V[0] * data.q2_range[1] * 1e9))
+def test_ex2_a_fast_enough_prismatic_joint_leaves_joint_1_saturated_on_the_whole_path(data):
+    """With V2 a thousand times what joint 2 needs anywhere when joint 1 sets the pace, joint 1 limits the
+    speed everywhere: the flag, the limiting joint and the closed form agree, whatever rounding leaves in the
+    sum of the shares."""
+    path = solved2(data).path
+    s = np.linspace(path.lo, path.lo + path.L, 2001)
+    dq = np.abs(path.dq_of(s))
+    assume(dq[:, 0].min() > 1e-6 * dq[:, 0].max())  # joint 1 turns all along (not a radial segment)
+    need = float((dq[:, 1] / dq[:, 0]).max()) * data.V[0]  # joint 2's speed at joint 1's pace
+    fast = Ex2Data(data.q1_range, data.q2_range, (data.V[0], max(need, data.V[0]) * 1e3))
     res = solved2(fast)
     assert res.joint1_saturated_whole_path
     assert res.limiting_joints == (0,)
     assert res.timing.saturated_fraction[0] == pytest.approx(1.0, abs=1e-12)
     exact = solve_ex2(fast)  # the closed form, which applies exactly when joint 1 is saturated everywhere
     assert exact.timing.T == pytest.approx(res.timing.T, rel=1e-9)
+
+
+@pytest.mark.parametrize("eps", [1e-10, 1e-12, 1e-14])
+def test_ex2_joint_2_binding_on_a_vanishing_share_still_leaves_joint_1_saturated_on_the_whole_path(eps):
+    """V2 just below what joint 2 needs at A and B (where it moves fastest): joint 2 binds on a share of the
+    path of about ``eps``, below SHARE_TOL, so joint 1 counts as saturated on the whole path although its
+    own share is 1 - eps, not 1 (an exact comparison with 1.0 would say no)."""
+    path = solve_ex2(EX2, closed_form=False).path
+    s = np.array([path.lo, path.lo + path.L])
+    dq = np.abs(path.dq_of(s))
+    need = float((dq[:, 1] / dq[:, 0]).max()) * EX2.V[0]
+    res = solve_ex2(Ex2Data(EX2.q1_range, EX2.q2_range, (EX2.V[0], need * (1 - eps))), closed_form=False)
+    share = res.timing.saturated_fraction
+    assert 0 < share[1] <= SHARE_TOL and share[0] < 1.0
+    assert res.joint1_saturated_whole_path and res.limiting_joints == (0,)
 
 
 @settings(max_examples=80)
