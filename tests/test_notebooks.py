@@ -7,6 +7,8 @@ that stored output is, and that the mechanism fails when the computation is brok
 
 from __future__ import annotations
 
+import ast
+import builtins
 import shutil
 import subprocess
 import sys
@@ -43,6 +45,38 @@ def test_only_answer_cells_keep_outputs_and_no_md_twin_exists():
             if cell.cell_type == "code" and not cell.source.lstrip().startswith(CHECK_MARKER):
                 assert cell.outputs == [], f"{nb_path.name}: stored output in a non-answer cell"
         assert not nb_path.with_suffix(".md").exists(), "one source per chapter: the .ipynb"
+
+
+HIDDEN = {"remove-cell", "remove-input"}  # tags whose code the HTML page does not show
+
+
+def names(source: str) -> tuple[set[str], set[str]]:
+    """Names a cell binds and names it reads."""
+    bound, read = set(), set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Name):
+            (bound if isinstance(node.ctx, ast.Store) else read).add(node.id)
+        elif isinstance(node, (ast.Import, ast.ImportFrom)):
+            bound.update((a.asname or a.name).split(".")[0] for a in node.names)
+        elif isinstance(node, (ast.FunctionDef, ast.ClassDef)):
+            bound.add(node.name)
+        elif isinstance(node, ast.arg):
+            bound.add(node.arg)
+    return bound, read
+
+
+@pytest.mark.parametrize("nb_path", sorted(BOOK.glob("*.ipynb")), ids=lambda p: p.stem)
+def test_a_shown_cell_reads_only_names_a_shown_cell_defines(nb_path):
+    """What the page shows is a program a reader can follow: no name comes from a cell the page hides."""
+    shown, hidden = set(dir(builtins)), set()
+    for i, cell in enumerate(nbformat.read(nb_path, as_version=4).cells):
+        if cell.cell_type != "code" or cell.source.lstrip().startswith("%"):
+            continue
+        bound, read = names(cell.source)
+        is_hidden = bool(HIDDEN & set(cell.metadata.get("tags", [])))
+        if not is_hidden:
+            assert not (read - bound - shown) & hidden, f"cell {i} reads {sorted((read - bound - shown) & hidden)}"
+        (hidden if is_hidden else shown).update(bound)
 
 
 def run_nbval(path: Path) -> subprocess.CompletedProcess:
