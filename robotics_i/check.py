@@ -17,7 +17,7 @@ import numpy as np
 from .exam import STATED, STATED_CLAIMS, StatedClaim, StatedValue
 from .exercises import Ex1Result, Ex2Result, Ex3Result, solve_ex1, solve_ex2, solve_ex3
 from .quantities import TABLES, Quantity
-from .tolerances import EXACT_REL
+from .tolerances import EXACT_REL, ROUNDING_REL
 
 __all__ = ["Comparison", "Results", "answers", "check_all", "computed", "solve_all", "stated_answers"]
 
@@ -110,7 +110,7 @@ def _judge(sv: StatedValue, result: Any) -> Comparison:
     if unit != sv.unit:
         raise ValueError(f"{sv.key}: the exam prints {sv.unit!r}, the table shows {unit!r}")
     x = computed(sv.key, result)
-    ok = x is not None and bool(np.isfinite(x) and abs(x - sv.value) <= sv.tolerance * (1 + 1e-12))
+    ok = x is not None and bool(np.isfinite(x) and abs(x - sv.value) <= sv.tolerance * (1 + ROUNDING_REL))
     note = f"|diff| <= {sv.tolerance:g}"
     if sv.exact is not None:
         import sympy as sp

@@ -37,7 +37,7 @@ from . import _validate as v
 from ._lambdify import compiled, formula
 from .kinematics import Arm, SingularConfigurationError, solve_regular
 from .timing import TrapezoidalProfile
-from .tolerances import SINGULAR_REL, ZERO_ERROR_REL
+from .tolerances import INTEGRATOR_ATOL, INTEGRATOR_RTOL, SINGULAR_REL, ZERO_ERROR_REL
 
 if TYPE_CHECKING:
     pass
@@ -319,8 +319,8 @@ def simulate(
     n_samples: int = 1001,
     extra_times: ArrayLike = (),
     t_eval: ArrayLike | None = None,
-    rtol: float = 1e-10,
-    atol: float = 1e-12,
+    rtol: float = INTEGRATOR_RTOL,
+    atol: float = INTEGRATOR_ATOL,
     regularity: Callable[[NDArray[np.float64]], float] | None = None,
 ) -> ClosedLoopRun:
     """Continuous-time closed loop of the nonlinear arm (``scipy.integrate.solve_ivp``, LSODA).

@@ -45,6 +45,7 @@ from .tolerances import (
     MAX_STIFFNESS,
     MOTION_REL,
     REST_REL,
+    ROUNDING_REL,
     SHARE_TOL,
     SINGULAR_REL,
     TIE_REL,
@@ -354,7 +355,8 @@ class Ex3Result:
         ``e(0)`` is zero (every component at most :data:`~robotics_i.tolerances.ZERO_ERROR_REL` times the
         arm's size): the requirement holds for any gains, and the ratios below are None.
     e_ratio_at_deadline : float or None
-        ``|e(deadline)| / |e(0)|`` from the simulation.
+        ``|e(deadline)| / |e(0)|`` of the error law the control imposes, ``exp(-K t) e(0)`` (exact; an
+        integrated motion is refused when its error departs from it, see ``FIDELITY_REL``).
     e_ratio_after_deadline : float or None
         The largest ``|e(t)| / |e(0)|`` for ``t >= deadline``: the quantity that decides the requirement.
     meets_requirement : bool
@@ -732,9 +734,9 @@ def _norms(x: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.asarray(np.linalg.norm(x / safe[..., None], axis=-1) * m, dtype=np.float64)
 
 
-def _max_ratio_after(run: ClosedLoopRun, deadline: float, n0: float) -> float:
-    n = _norms(run.e)
-    return float(n[run.t >= deadline * (1 - 1e-12)].max() / n0)
+def _max_ratio_after(t: NDArray[np.float64], e: NDArray[np.float64], deadline: float, n0: float) -> float:
+    """Largest ``|e(t)| / n0`` from the deadline on."""
+    return float(_norms(e)[t >= deadline * (1 - ROUNDING_REL)].max() / n0)
 
 
 def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, Tc: float | None = None,
@@ -804,14 +806,16 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
         reg = _regularity(robot, traj, K, e0, q0)
         run = simulate(robot, traj, K, q0, t_eval=t) if simulated else exact_run(robot, traj, K, q0, t)
     n0 = float(_norms(e0))
+    # The error law the control imposes, exactly; an integrated run.e (chain arms, simulated=True) carries
+    # the integrator's absolute error, which would dwarf a small e(0) in the ratios.
+    e_exact = closed_loop_error(np.diag(K), e0, run.t)
     if zero:
         ratio = ratio_after = None
         meets = True
     else:  # |e(t)| / |e(0)| can be 1e-200: the norms are taken without squaring (which would underflow)
-        ratio = float(_norms(run.e[np.searchsorted(run.t, td)]) / n0)
-        ratio_after = _max_ratio_after(run, td, n0)
-        meets = ratio_after <= data.fraction * (1 + 1e-9)
-    e_exact = closed_loop_error(np.diag(K), e0, run.t)
+        ratio = float(_norms(e_exact[np.searchsorted(run.t, td)]) / n0)
+        ratio_after = _max_ratio_after(run.t, e_exact, td, n0)
+        meets = ratio_after <= data.fraction * (1 + TIE_REL)
     ztol = ZERO_ERROR_REL * size
     stays_zero = tuple(bool(x) for x in np.abs(e_exact).max(axis=0) <= ztol)
     keeps_sign = tuple(bool(np.all(e_exact[:, i] * np.sign(e0[i]) >= -ztol)) for i in range(3))
@@ -833,7 +837,7 @@ def solve_ex3(data: Ex3Data = EX3, *, gains: NDArray[np.float64] | None = None, 
             run_d = simulate_discrete(robot, traj, K, q0, Tc=tc)
         except SingularConfigurationError:  # an unstable sampled loop can drive the arm into a singularity
             run_d = None
-        ratio_d = (math.inf if run_d is None else _max_ratio_after(run_d, td, n0)) if not zero else None
+        ratio_d = (math.inf if run_d is None else _max_ratio_after(run_d.t, run_d.e, td, n0)) if not zero else None
         stable_d = bool(np.all(K < 2.0 / tc))
     return Ex3Result(
         data, robot, traj, q0, p0, e0, td, k_min, K, run, zero, ratio, ratio_after, bool(meets), stays_zero,

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
 from ._lambdify import compiled, formula, point_mpmath, vectorize
-from .tolerances import QUARTER_TURN_ULP, SINGULAR_REL
+from .tolerances import QUARTER_TURN_ULP, ROUNDING_REL, SINGULAR_REL
 
 if TYPE_CHECKING:
     import sympy as sp
@@ -808,7 +808,7 @@ def anthropomorphic_inverse(
     if np.any(np.hypot(pa[..., 0], pa[..., 1]) == 0.0):
         raise UnreachablePointError("p: a point on the axis of joint 1 has no unique q1")
     cos3 = compiled("anthropomorphic_3r.inverse_c3")(*cols)
-    if np.any(np.abs(cos3) > 1.0 + 1e-12):
+    if np.any(np.abs(cos3) > 1.0 + ROUNDING_REL):
         raise UnreachablePointError(
             f"p: outside the reachable shell {abs(a2 - a3):g} m <= |p - shoulder| <= {a2 + a3:g} m"
         )

@@ -28,6 +28,7 @@ from .chain import SerialChain
 from .control import ClosedLoopRun
 from .exercises import Ex1Result, Ex2Result, Ex3Result
 from .timing import TimedJointMotion
+from .tolerances import TIE_REL
 from .uncertainty import image_polygon, worst_case_error
 
 P = ParamSpec("P")
@@ -429,7 +430,7 @@ def frames_figure(chain: SerialChain, q: np.ndarray, *, axis_length: float | Non
         F, names = F[:-1], names[:-1]
     groups: dict[int, list[int]] = {}  # frames sharing an origin (a spherical wrist) get one label
     for k in range(len(F)):
-        first = next(i for i in range(k + 1) if np.linalg.norm(F[i, :3, 3] - F[k, :3, 3]) <= 1e-9 * span)
+        first = next(i for i in range(k + 1) if np.linalg.norm(F[i, :3, 3] - F[k, :3, 3]) <= TIE_REL * span)
         groups.setdefault(first, []).append(k)
     for Fi in F:
         for j, col in enumerate((_RED, _GREEN, _BLUE)):

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from .tolerances import ANSWER_REL
+from .tolerances import ANSWER_REL, ROUNDING_REL
 
 __all__ = ["TABLES", "Quantity", "Table", "answer_ok", "html_math", "to_json", "to_markdown", "to_text", "tolerance"]
 
@@ -371,7 +371,7 @@ EX2 = Table("ex2", [
     Quantity("joint1_saturated_whole_path", "joint 1 saturated on the whole path",
              lambda r: r.joint1_saturated_whole_path, kind="flag", latex="joint 1 saturated on the whole path"),
     Quantity("q2dot_within_limit", "|q2dot| <= V2 along the motion",
-             lambda r: bool(r.max_abs_qdot[1] <= r.timing.V[1] * (1 + 1e-12)), kind="flag",
+             lambda r: bool(r.max_abs_qdot[1] <= r.timing.V[1] * (1 + ROUNDING_REL)), kind="flag",
              latex=r"$\lvert\dot q_2\rvert \le V_2$ along the motion"),
     Quantity("q2dot_max_at_an_end", "|q2dot| largest at A or B", lambda r: r.q2dot_max_at_an_end, kind="flag",
              latex=r"$\lvert\dot q_2\rvert$ largest at $A$ or $B$"),

@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
 from ._lambdify import compiled, formula, vectorize
+from .tolerances import ROUNDING_REL, TIE_REL
 from .workspace import PolarLine
 
 if TYPE_CHECKING:
@@ -445,7 +446,7 @@ def _pieces(path: JointPath, V: NDArray[np.float64], grid: NDArray[np.float64]) 
         for j in range(i + 1, n):
             found += _roots(gap(i, j), grid, r[:, i] - r[:, j])
     b = np.unique(np.clip(found, grid[0], grid[-1]))
-    b = b[np.concatenate([[True], np.diff(b) > 1e-13 * (grid[-1] - grid[0])])]
+    b = b[np.concatenate([[True], np.diff(b) > ROUNDING_REL * (grid[-1] - grid[0])])]
     b[-1] = grid[-1]
     sat = [int(k) for k in np.argmax(ratios(0.5 * (b[:-1] + b[1:])), axis=-1)]
     return [float(x) for x in b], sat
@@ -465,7 +466,7 @@ def _impossible_cells(path: JointPath, V: NDArray[np.float64], grid: NDArray[np.
     k = np.clip(np.searchsorted(breaks, 0.5 * (x[:-1] + x[1:]), side="right") - 1, 0, len(sat) - 1)
     j = np.asarray(sat)[k]
     own = travel[np.arange(len(j)), j]
-    bad = np.any(travel > own[:, None] * (1 + 1e-9) + 1e-300, axis=1)
+    bad = np.any(travel > own[:, None] * (1 + TIE_REL) + np.finfo(float).tiny, axis=1)
     return [(float(x[c]), float(x[c + 1])) for c in np.flatnonzero(bad)]
 
 
@@ -802,7 +803,7 @@ def rp_saturated_closed_form(A: Any, B: Any, V1: Any) -> RPClosedForm:
     if L == 0:
         raise v.InvalidParameterError("B", "must differ from A")
     cross = float(Aa[0] * Ba[1] - Aa[1] * Ba[0])
-    if abs(cross) <= 1e-12 * L * max(np.hypot(*Aa), np.hypot(*Ba)):
+    if abs(cross) <= ROUNDING_REL * L * max(np.hypot(*Aa), np.hypot(*Ba)):
         raise v.InvalidParameterError("A, B", "the segment's line passes through the origin, where q1 is undefined")
     Ax, Ay = (sp.sympify(c) for c in A)
     Bx, By = (sp.sympify(c) for c in B)

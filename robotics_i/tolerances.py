@@ -19,6 +19,8 @@ __all__ = [
     "ENTRY_SNAP_TOL",
     "EXACT_REL",
     "FIDELITY_REL",
+    "INTEGRATOR_ATOL",
+    "INTEGRATOR_RTOL",
     "MAGNITUDE",
     "MAX_PULSES",
     "MAX_STIFFNESS",
@@ -26,6 +28,7 @@ __all__ = [
     "QUARTER_TURN_ULP",
     "REST_REL",
     "ROTATION_TOL",
+    "ROUNDING_REL",
     "SHARE_TOL",
     "SINGULAR_REL",
     "TIE_REL",
@@ -46,6 +49,11 @@ MAX_PULSES: int = 2**53
 #: (the smallest gains give ``k T = -ln(fraction) / deadline_fraction_of_T``): beyond it the error dies out
 #: within ``1e-10 T`` and the loop is refused as too stiff to integrate faithfully.
 MAX_STIFFNESS: float = 1e10
+
+#: The last digits of floating-point arithmetic: a computed value that equals a bound in exact arithmetic
+#: (a stated tolerance, the deadline, a speed limit, a full turn, a cosine, a cross product of collinear
+#: points, two breaks of a path that are one point) may pass it by this fraction of the bound's scale.
+ROUNDING_REL: float = 1e-12
 
 # --------------------------------------------------------------------------- kinematics and geometry
 
@@ -76,7 +84,10 @@ ROTATION_TOL: float = 1e-9
 #: a boundary when its distance from it is at most this fraction of the workspace's outer radius; a chord of
 #: the RP workspace touches the inner circle when its clearance from it is at most this fraction of the
 #: ring's thickness ``R - r`` (whether it fits is decided exactly), and a sector this close to half a turn
-#: wide is half a turn (its outer chord a diameter through the base).
+#: wide is half a turn (its outer chord a diameter through the base). Also: another joint travels no longer
+#: than the saturated one on a piece of a path unless by more than this fraction; a closed loop meets the
+#: required error fraction when its largest ratio after the deadline is within this fraction of it; two
+#: frames of a chain share an origin in a figure when closer than this fraction of the chain's span.
 TIE_REL: float = 1e-9
 
 # --------------------------------------------------------------------------- timing
@@ -100,6 +111,11 @@ REST_REL: float = 1e-9
 #: fraction of the arm's size for a prismatic one. Far above the integrator's error (about 1e-10), far
 #: below any motion a task asks for; independent of time scaling (the excursion is a distance in joint space).
 MOTION_REL: float = 1e-6
+
+#: Relative and absolute (rad, or m for a prismatic joint) tolerances of the closed loop's integrator
+#: (``scipy.integrate`` LSODA, in normalised time ``t / T``, so independent of time scaling).
+INTEGRATOR_RTOL: float = 1e-10
+INTEGRATOR_ATOL: float = 1e-12
 
 #: For an arm given as a chain, whose closed loop is integrated numerically; the integrated error may
 #: differ from the exact ``exp(-K t) e(0)`` by at most this fraction of the arm's size (the integrator's

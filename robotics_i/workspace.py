@@ -53,7 +53,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _validate as v
-from .tolerances import TIE_REL
+from .tolerances import ROUNDING_REL, TIE_REL
 
 __all__ = ["AnnularSector", "PolarLine", "Segment", "longest_segment", "polar_line"]
 
@@ -86,7 +86,7 @@ class AnnularSector:
     def __post_init__(self) -> None:
         lo, hi = v.interval(self.r_min, self.r_max, "q2 range [r_min, r_max]", lower=0.0)
         a, b = v.interval(self.phi_min, self.phi_max, "q1 range [phi_min, phi_max]")
-        if b - a > _TWO_PI * (1 + 1e-12):
+        if b - a > _TWO_PI * (1 + ROUNDING_REL):
             raise v.InvalidParameterError(
                 "q1 range [phi_min, phi_max]", f"must span at most 2 pi rad (360 deg), got {b - a!r}"
             )
@@ -106,7 +106,7 @@ class AnnularSector:
     @property
     def full_turn(self) -> bool:
         """True when the sector is a whole annulus (or disk)."""
-        return self.width >= _TWO_PI * (1 - 1e-12)
+        return self.width >= _TWO_PI * (1 - ROUNDING_REL)
 
     def contains(self, p: ArrayLike, tol: float = TIE_REL) -> NDArray[np.bool_]:
         """Membership of points ``p`` (shape ``(..., 2)``), within ``tol`` times ``r_max``."""

@@ -24,7 +24,7 @@ from robotics_i.cli import main
 from robotics_i.exam import EX1, EX3
 from robotics_i.exercises import solve_ex1, solve_ex3
 from robotics_i.kinematics import SingularConfigurationError, anthropomorphic_arm
-from robotics_i.tolerances import SINGULAR_REL
+from robotics_i.tolerances import SINGULAR_REL, ZERO_ERROR_REL
 
 ARMS = Path(__file__).resolve().parent.parent / "arms"
 #: The same numbers through the integrator (rtol 1e-10) and through the exact closed-form route.
@@ -149,6 +149,18 @@ def test_ex3_on_the_stanford_arm_meets_its_requirement_exactly():
     np.testing.assert_allclose(res.arm.p(res.run.q), res.run.p_d - res.run.e, atol=1e-12)
 
 
+@pytest.mark.parametrize("rel", [1e-6, 1e-9, 1e-11])
+def test_ex3_on_a_chain_a_small_initial_error_decays_as_the_control_law_says(rel):
+    """A small e(0), far above rounding but below what the integrator resolves in absolute terms: the ratio at
+    the deadline is the law's (the integrated error would give noise), so the smallest gain meets it exactly."""
+    chain = stanford_positioning()
+    data = small_task(chain, [0.3, 1.2, 0.6], [rel * chain.size(), 0.0, 0.0], [0.1, 0.2, -0.1])
+    with budget():
+        res = solve_ex3(data, arm=chain)
+    assert res.k_min[0] is not None and res.k_min[1] is None and res.k_min[2] is None
+    assert res.e_ratio_at_deadline == pytest.approx(data.fraction, rel=1e-9) and res.meets_requirement
+
+
 def test_ex3_general_route_refuses_a_motion_through_a_singularity_quickly():
     """Zero initial error and a path across the axis of joint 1: the motion is singular there."""
     chain = load_arm(ARMS / "anthropomorphic_3r_modified.toml")
@@ -197,6 +209,9 @@ def test_ex3_on_random_arms_answers_right_or_refuses_and_scales(task, c):
     and the same task on the arm scaled by ``c`` (lengths, path, speeds) gives the same gains and times."""
     chain, q0, offset, step = task
     assume(np.linalg.norm(step) > 1e-3 * max(chain.size(), 0.1))
+    # an initial error within a few orders of ZERO_ERROR_REL of the arm's size is rounding level: whether an
+    # axis counts as constrained may then differ between the arm and its scaled copy, both rightly
+    assume(all(o == 0.0 or abs(o) > 1e3 * ZERO_ERROR_REL * chain.size() for o in offset))
     data = small_task(chain, q0, offset, step, v=0.2 * chain.size() + 0.01, a=0.5 * chain.size() + 0.02)
     try:
         with budget():

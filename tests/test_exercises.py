@@ -455,5 +455,3 @@ def test_ex3_exact_closed_loop_is_what_the_integrator_finds(data):
     assert np.allclose(b.run.q, a.run.q, atol=1e-7), np.abs(b.run.q - a.run.q).max()
     assert np.allclose(b.run.e, a.run.e, atol=1e-8 * (data.a2 + data.a3))
     assert b.joints_move == a.joints_move and b.joints_at_rest_at_start == a.joints_at_rest_at_start
-    if a.e_ratio_at_deadline is not None:
-        assert b.e_ratio_at_deadline == pytest.approx(a.e_ratio_at_deadline, rel=1e-6)
