@@ -47,7 +47,7 @@ import functools
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 import sympy as sp
@@ -56,7 +56,7 @@ from sympy.simplify.fu import TR5, TR10i
 
 from . import _validate as v
 from ._lambdify import vectorize
-from .kinematics import Arm, KinematicModel
+from .kinematics import Arm, KinematicModel, What
 from .tolerances import ANGLE_SNAP_TOL, ENTRY_SNAP_TOL, MAGNITUDE, ROTATION_TOL, SINGULAR_REL
 
 __all__ = [
@@ -296,15 +296,27 @@ class ChainExpressions:
         terms (every arm of the exam, the first three joints of the Puma and the Stanford arm); beyond,
         ``simplify`` can take minutes, and the determinant is returned as computed (exact, unsimplified).
         """
-        if len(self.q) != 3:
-            raise ValueError(f"J_p is 3x{len(self.q)}: a determinant needs exactly 3 joints")
-        det = self.J[:3, :].det(method="berkowitz")
+        det = self._det_expanded
         return sp.factor(sp.simplify(det)) if _expanded_terms(det) <= _DET_SIMPLIFY_MAX_TERMS else det
 
+    @functools.cached_property
+    def _det_expanded(self) -> sp.Expr:
+        """``det J_p`` as the triple product of its columns, ``j_1 . (j_2 x j_3)``: exact, what the numeric
+        function evaluates (a simplified form is for reading; for an arm of arbitrary constants simplifying
+        takes seconds, and so does sympy's ``det``, which simplifies its intermediate products)."""
+        if len(self.q) != 3:
+            raise ValueError(f"J_p is 3x{len(self.q)}: a determinant needs exactly 3 joints")
+        Jp = self.J[:3, :]
+        return Jp[:, 0].dot(Jp[:, 1].cross(Jp[:, 2]))
+
     def numeric(self, what: Literal["T", "J", "J_ee", "frames", "det_J"]) -> Callable[..., NDArray[np.float64]]:
-        """Batched ``f(q_1, ..., q_n, *values)`` of one expression (compiled on first use)."""
+        """Batched ``f(q_1, ..., q_n, *values)`` of one expression (compiled on first use; ``det_J`` from the
+        determinant as computed, not from its simplified form)."""
         if what not in self._numeric:
-            expr = sp.Matrix.vstack(*self.frames) if what == "frames" else getattr(self, what)
+            if what == "frames":
+                expr = sp.Matrix.vstack(*self.frames)
+            else:
+                expr = self._det_expanded if what == "det_J" else getattr(self, what)
             self._numeric[what] = vectorize(expr, (*self.q, *self.params))
         return self._numeric[what]
 
@@ -565,6 +577,12 @@ class _ChainModel(KinematicModel):
         if self.m == 3 and self.n == 3:
             return self._sym.det_J
         return super().det_J
+
+    def expression(self, what: What) -> tuple[Any, tuple[Any, ...]]:
+        """As :meth:`KinematicModel.expression`; ``det_J`` is evaluated from the determinant as computed."""
+        if what == "det_J" and self.m == 3 and self.n == 3:
+            return self._sym._det_expanded, (*self.q, *self.params)
+        return super().expression(what)
 
 
 @functools.lru_cache(maxsize=64)
