@@ -50,9 +50,9 @@ MAX_PULSES: int = 2**53
 #: within ``1e-10 T`` and the loop is refused as too stiff to integrate faithfully.
 MAX_STIFFNESS: float = 1e10
 
-#: The last digits of floating-point arithmetic: a computed value that equals a bound in exact arithmetic
-#: (a stated tolerance, the deadline, a speed limit, a full turn, a cosine, a cross product of collinear
-#: points, two breaks of a path that are one point) may pass it by this fraction of the bound's scale.
+#: Allowance for the last digits of floating-point arithmetic. A computed value that equals a bound in exact
+#: arithmetic (a stated tolerance, the deadline, a speed limit, a full turn, a cosine, a cross product of
+#: collinear points, two breaks of a path that are one point) may pass it by this fraction of its scale.
 ROUNDING_REL: float = 1e-12
 
 # --------------------------------------------------------------------------- kinematics and geometry
