@@ -139,7 +139,8 @@ class _Converter:
             elif name == "glue:md":
                 lines.append(str(self.glue.get(arg, {}).get("data", {}).get("text/markdown", "")))
             elif name == "exercise":
-                lines.append("> **Exercise.** " + text.replace("\n", "\n> "))
+                title = f"Exercise ({self.inline(arg)})." if arg.strip() else "Exercise."
+                lines.append(f"> **{title}** " + text.replace("\n", "\n> "))
             elif name == "solution":
                 lines.append(f"<details><summary>Solution (click to show)</summary>\n\n{text}\n\n</details>")
             elif name == "admonition":
