@@ -78,7 +78,7 @@ def independent_time(path, V, n=4000):
         return float(np.max(np.abs(d) / V))
 
     edges = np.linspace(path.lo, path.hi, n + 1)
-    return sum(integrate.quad(g, a, b, epsabs=1e-14, epsrel=1e-10)[0] for a, b in itertools.pairwise(edges))
+    return sum(integrate.quad(g, a, b, epsabs=1e-14, epsrel=1e-9, limit=200)[0] for a, b in itertools.pairwise(edges))
 
 
 def check_sampled_motion(res, n=4001):
