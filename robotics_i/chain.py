@@ -315,8 +315,10 @@ class ChainExpressions:
         if what not in self._numeric:
             if what == "frames":
                 expr = sp.Matrix.vstack(*self.frames)
+            elif what == "det_J":
+                expr = self._det_expanded
             else:
-                expr = self._det_expanded if what == "det_J" else getattr(self, what)
+                expr = getattr(self, what)
             self._numeric[what] = vectorize(expr, (*self.q, *self.params))
         return self._numeric[what]
 
